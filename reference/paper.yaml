@@ -126,6 +126,14 @@ findings:                         # the paper's other published numbers and qual
     text: V = 13.5 m/s, γ = 3° cannot be held above ρ ≈ 0.45 kg/m^3 (throttle would exceed 1)
     values: {density_kgpm3: 0.45}
     approximate: true
+  speed_climb_feasible:
+    where: Sect. 5.2, Figs. 9, 12-14
+    role: held_out
+    scenario: ascend_speed
+    text: the V = 13.5 m/s, γ = 3° climb is flown in open loop up to the operational density of about
+      0.075 kg/m^3, so its trims are feasible (every control within its limits) down to that density
+    values: {density_kgpm3: 0.075}
+    approximate: true
   bank_and_skid_authority:
     where: Sect. 4.2
     role: held_out

@@ -4,14 +4,14 @@ rows:
   quantity: V_mps
   role: held_out
   paper: 15.7686
-  ours: 16.085222866
+  ours: 15.48157869
   tolerance: 0.78843
   met: true
 - item: level_hopf
   quantity: alpha_deg
   role: held_out
   paper: -0.3912
-  ours: -0.397841364
+  ours: -0.428906721
   tolerance: 0.5
   met: true
 - item: level_hopf
@@ -53,21 +53,21 @@ rows:
   quantity: theta_deg
   role: held_out
   paper: -0.3912
-  ours: -0.397841364
+  ours: -0.428906721
   tolerance: 0.5
   met: true
 - item: level_hopf
   quantity: throttle
   role: held_out
   paper: 0.2307
-  ours: 0.230325115
+  ours: 0.2133606
   tolerance: 0.011535
-  met: true
+  met: false
 - item: level_hopf
   quantity: aileron_deg
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: level_hopf
@@ -81,21 +81,21 @@ rows:
   quantity: Hopf at elevator_deg
   role: held_out
   paper: 1.0657
-  ours: 1.061478993
+  ours: 0.783455365
   tolerance: 1.35
   met: true
 - item: turn_hopf
   quantity: V_mps
   role: held_out
   paper: 16.5822
-  ours: 18.668893041
+  ours: 16.410389391
   tolerance: 0.82911
-  met: false
+  met: true
 - item: turn_hopf
   quantity: alpha_deg
   role: held_out
   paper: -1.6291
-  ours: -1.476274022
+  ours: -1.586786543
   tolerance: 0.5
   met: true
 - item: turn_hopf
@@ -109,21 +109,21 @@ rows:
   quantity: p_degps
   role: held_out
   paper: 0.032
-  ours: 0.03813898
+  ours: 0.036535107
   tolerance: 0.01
   met: true
 - item: turn_hopf
   quantity: q_degps
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: turn_hopf
   quantity: r_degps
   role: held_out
   paper: 1.1248
-  ours: 1.479887177
+  ours: 1.318874462
   tolerance: 0.056240000000000005
   met: false
 - item: turn_hopf
@@ -137,51 +137,51 @@ rows:
   quantity: theta_deg
   role: held_out
   paper: -1.6291
-  ours: -1.476274022
+  ours: -1.586786543
   tolerance: 0.5
   met: true
 - item: turn_hopf
   quantity: throttle
   role: held_out
   paper: 1.2253
-  ours: 1.716648884
+  ours: 1.34205048
   tolerance: 0.06126500000000001
   met: false
 - item: turn_hopf
   quantity: aileron_deg
   role: held_out
   paper: -3.3578
-  ours: -16.72034241
+  ours: -16.206780278
   tolerance: 0.5
   met: false
 - item: turn_hopf
   quantity: rudder_deg
   role: held_out
   paper: -19.5993
-  ours: -26.498504549
+  ours: -27.719160529
   tolerance: 0.5
   met: false
 - item: turn_hopf
   quantity: Hopf at elevator_deg
   role: held_out
   paper: 5.4214
-  ours: 6.742101103
+  ours: 5.069029477
   tolerance: 1.6
   met: true
 - item: climb_hopf
   quantity: V_mps
   role: calibration
   paper: 16.6446
-  ours: 16.315230032
+  ours: 16.717144683
   tolerance: 0.83223
   met: true
 - item: climb_hopf
   quantity: alpha_deg
   role: calibration
   paper: 1.3431
-  ours: 0.50815366
+  ours: 1.005303118
   tolerance: 0.5
-  met: false
+  met: true
 - item: climb_hopf
   quantity: beta_deg
   role: calibration
@@ -193,7 +193,7 @@ rows:
   quantity: p_degps
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.01
   met: true
 - item: climb_hopf
@@ -207,7 +207,7 @@ rows:
   quantity: r_degps
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: climb_hopf
@@ -221,9 +221,9 @@ rows:
   quantity: theta_deg
   role: calibration
   paper: 11.3926
-  ours: 10.50815366
+  ours: 11.005303118
   tolerance: 0.5
-  met: false
+  met: true
 - item: climb_hopf
   quantity: throttle
   role: calibration
@@ -242,44 +242,44 @@ rows:
   quantity: elevator_deg
   role: calibration
   paper: -12.3505
-  ours: -13.155293678
+  ours: -13.401644257
   tolerance: 0.5
   met: false
 - item: climb_hopf
   quantity: aileron_deg
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.5
   met: true
 - item: climb_hopf
   quantity: rudder_deg
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.5
   met: true
 - item: climb_hopf
   quantity: Hopf at density_kgpm3
   role: calibration
   paper: 0.1557
-  ours: 0.156506699
+  ours: 0.149038307
   tolerance: 0.057530000000000005
   met: true
 - item: helix_hopf
   quantity: V_mps
   role: held_out
   paper: 16.0369
-  ours: 15.594897468
+  ours: 15.968937969
   tolerance: 0.801845
   met: true
 - item: helix_hopf
   quantity: alpha_deg
   role: held_out
   paper: 1.4108
-  ours: 0.406143534
+  ours: 0.972227039
   tolerance: 0.5
-  met: false
+  met: true
 - item: helix_hopf
   quantity: beta_deg
   role: held_out
@@ -291,37 +291,37 @@ rows:
   quantity: p_degps
   role: held_out
   paper: 0.0652
-  ours: 0.076479687
+  ours: 0.08379453
   tolerance: 0.01
   met: false
 - item: helix_hopf
   quantity: q_degps
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: helix_hopf
   quantity: r_degps
   role: held_out
   paper: -0.3203
-  ours: -0.414880314
+  ours: -0.430651262
   tolerance: 0.016014999999999998
   met: false
 - item: helix_hopf
   quantity: phi_deg
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: helix_hopf
   quantity: theta_deg
   role: held_out
   paper: 11.4991
-  ours: 10.444736852
+  ours: 11.010820357
   tolerance: 0.5
-  met: false
+  met: true
 - item: helix_hopf
   quantity: throttle
   role: held_out
@@ -340,42 +340,42 @@ rows:
   quantity: elevator_deg
   role: held_out
   paper: -13.7454
-  ours: -14.995692941
+  ours: -15.317808126
   tolerance: 0.5
   met: false
 - item: helix_hopf
   quantity: aileron_deg
   role: held_out
   paper: 0.4804
-  ours: 3.591478843
+  ours: 3.506305246
   tolerance: 0.5
   met: false
 - item: helix_hopf
   quantity: rudder_deg
   role: held_out
   paper: 7.0004
-  ours: 12.430600619
+  ours: 12.712834926
   tolerance: 0.5
   met: false
 - item: helix_hopf
   quantity: Hopf at density_kgpm3
   role: held_out
   paper: 0.155
-  ours: 0.148028715
+  ours: 0.138561243
   tolerance: 0.057530000000000005
   met: true
 - item: level_cruise
   quantity: V_mps
   role: calibration
   paper: 14.6671
-  ours: 14.761347357
+  ours: 14.713839508
   tolerance: 0.733355
   met: true
 - item: level_cruise
   quantity: alpha_deg
   role: calibration
   paper: -0.481
-  ours: -0.490342353
+  ours: -0.528601467
   tolerance: 0.5
   met: true
 - item: level_cruise
@@ -389,7 +389,7 @@ rows:
   quantity: p_degps
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.01
   met: true
 - item: level_cruise
@@ -403,7 +403,7 @@ rows:
   quantity: r_degps
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.01
   met: true
 - item: level_cruise
@@ -417,49 +417,49 @@ rows:
   quantity: theta_deg
   role: calibration
   paper: -0.481
-  ours: -0.490342353
+  ours: -0.528601467
   tolerance: 0.5
   met: true
 - item: level_cruise
   quantity: throttle
   role: calibration
   paper: 0.1913
-  ours: 0.193967185
+  ours: 0.192718379
   tolerance: 0.009565
   met: true
 - item: level_cruise
   quantity: aileron_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: level_cruise
   quantity: rudder_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: level_cruise
   quantity: stable (max Re λ ≤ 0) [1/s]
   role: calibration
   paper: 0.0
-  ours: -0.004765433
+  ours: -0.005692377
   tolerance: 0.0
   met: true
 - item: turn_tight
   quantity: V_mps
   role: calibration
   paper: 12.7204
-  ours: 12.009003774
+  ours: 12.624973033
   tolerance: 0.63602
-  met: false
+  met: true
 - item: turn_tight
   quantity: alpha_deg
   role: calibration
   paper: -4.7627
-  ours: -4.832501867
+  ours: -5.189950148
   tolerance: 0.5
   met: true
 - item: turn_tight
@@ -473,9 +473,9 @@ rows:
   quantity: p_degps
   role: calibration
   paper: 0.0812
-  ours: 0.080284613
+  ours: 0.091900195
   tolerance: 0.01
-  met: true
+  met: false
 - item: turn_tight
   quantity: q_degps
   role: calibration
@@ -487,58 +487,58 @@ rows:
   quantity: r_degps
   role: calibration
   paper: 0.975
-  ours: 0.949623352
+  ours: 1.011779318
   tolerance: 0.04875
   met: true
 - item: turn_tight
   quantity: phi_deg
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.5
   met: true
 - item: turn_tight
   quantity: theta_deg
   role: calibration
   paper: -4.7627
-  ours: -4.832501867
+  ours: -5.189950148
   tolerance: 0.5
   met: true
 - item: turn_tight
   quantity: throttle
   role: calibration
   paper: 0.8216
-  ours: 0.708166016
+  ours: 0.79153338
   tolerance: 0.041080000000000005
-  met: false
+  met: true
 - item: turn_tight
   quantity: aileron_deg
   role: calibration
   paper: -15.9716
-  ours: -16.504146497
+  ours: -15.971605078
   tolerance: 0.5
-  met: false
+  met: true
 - item: turn_tight
   quantity: rudder_deg
   role: calibration
   paper: -27.6369
-  ours: -26.425234675
+  ours: -27.636335723
   tolerance: 0.5
-  met: false
+  met: true
 - item: turn_tight
   quantity: stable (max Re λ ≤ 0) [1/s]
   role: calibration
   paper: 0.0
-  ours: -0.010699781
+  ours: -0.011766823
   tolerance: 0.0
   met: true
 - item: min_energy_level
   quantity: throttle
   role: held_out
   paper: 0.128
-  ours: 0.114039665
+  ours: 0.1331144
   tolerance: 0.0064
-  met: false
+  met: true
 - item: min_energy_level
   quantity: elevator_deg
   role: held_out
@@ -550,14 +550,14 @@ rows:
   quantity: throttle
   role: held_out
   paper: 0.23
-  ours: 0.230203904
+  ours: 0.267860474
   tolerance: 0.011500000000000002
-  met: true
+  met: false
 - item: min_time_level
   quantity: elevator_deg
   role: held_out
   paper: 1.05
-  ours: 1.066267275
+  ours: 0.783455365
   tolerance: 0.5
   met: true
 - item: level_stability
@@ -571,14 +571,14 @@ rows:
   quantity: turn_rate_degps
   role: held_out
   paper: 1.0
-  ours: 1.130250621
+  ours: 1.139316854
   tolerance: 0.1
   met: false
 - item: turn_performance
   quantity: turn_radius_m
   role: held_out
   paper: 730.0
-  ours: 720.946445006
+  ours: 710.818397849
   tolerance: 73.0
   met: true
 - item: turn_performance
@@ -599,9 +599,9 @@ rows:
   quantity: throttle at the turn Hopf > 1
   role: held_out
   paper: 1.2253
-  ours: 1.231848741
+  ours: 1.439452004
   tolerance: 0.06126500000000001
-  met: true
+  met: false
 - item: turn_hopf_infeasible
   quantity: every feasible turn trim stable (1 = yes)
   role: held_out
@@ -613,69 +613,76 @@ rows:
   quantity: 'ascend_min_time: Hopf density_kgpm3'
   role: calibration
   paper: 0.15
-  ours: 0.156506699
+  ours: 0.149038307
   tolerance: 0.057530000000000005
   met: true
 - item: climb_instability
   quantity: 'ascend_min_time: Hopf altitude_m'
   role: calibration
   paper: 16670.0
-  ours: 16393.411866744
+  ours: 16705.10479247
   tolerance: 833.5
   met: true
 - item: climb_instability
   quantity: 'ascend_helical: Hopf density_kgpm3'
   role: calibration
   paper: 0.15
-  ours: 0.148028715
+  ours: 0.138561243
   tolerance: 0.057530000000000005
   met: true
 - item: climb_instability
   quantity: 'ascend_helical: Hopf altitude_m'
   role: calibration
   paper: 16670.0
-  ours: 16748.436543133
+  ours: 17169.818089686
   tolerance: 833.5
   met: true
 - item: speed_climb_throttle
   quantity: density_kgpm3 where η = 1
   role: held_out
   paper: 0.45
-  ours: 0.462263303
+  ours: 0.462271472
   tolerance: 0.022500000000000003
+  met: true
+- item: speed_climb_feasible
+  quantity: lowest feasible density_kgpm3
+  role: held_out
+  paper: 0.075
+  ours: 0.07751471
+  tolerance: 0.00375
   met: true
 - item: bank_and_skid_authority
   quantity: phi_deg at full aileron
   role: held_out
   paper: 5.0
-  ours: 4.889062819
+  ours: 4.218800493
   tolerance: 1.0
   met: true
 - item: bank_and_skid_authority
   quantity: beta_deg at full rudder
   role: held_out
   paper: 30.0
-  ours: 8.988593055
+  ours: 10.838391698
   tolerance: 3.0
   met: false
 - item: simulated_turn_radius
   quantity: turn_radius_m
   role: held_out
   paper: 740.0
-  ours: 742.027241595
+  ours: 728.642344787
   tolerance: 37.0
   met: true
 - item: simulated_turn_radius
   quantity: distance_m in the first 500 s
   role: held_out
   paper: 7300.0
-  ours: 7380.673678252
+  ours: 7356.919754185
   tolerance: 365.0
   met: true
 - item: helical_climb_excursion
   quantity: lateral_excursion_m (max)
   role: held_out
   paper: 5000.0
-  ours: 2728.060853279
+  ours: 2988.952880592
   tolerance: 0.0
   met: true

@@ -22,23 +22,23 @@ scenarios:
     value_rel_tol: 0.5
     special_points:
     - kind: H
-      at: 0.148029
+      at: 0.138561
     designed_points:
     - criterion: minimum throttle
-      at: 0.148029
+      at: 0.139529
       value: 1.0
       unit: '-'
     - criterion: maximum airspeed
-      at: 0.148029
-      value: 15.8238
+      at: 0.139529
+      value: 16.5099
       unit: m/s
     - criterion: minimum turn radius
       at: 1.2256
-      value: 960.89
+      value: 946.268
       unit: m
     - criterion: maximum turn rate
-      at: 0.554986
-      value: 0.513945
+      at: 0.563423
+      value: 0.534537
       unit: deg/s
   ascend_min_time:
     parameter: density
@@ -48,15 +48,15 @@ scenarios:
     value_rel_tol: 0.5
     special_points:
     - kind: H
-      at: 0.156507
+      at: 0.149038
     designed_points:
     - criterion: minimum throttle
-      at: 0.158379
+      at: 0.149038
       value: 1.0
       unit: '-'
     - criterion: maximum airspeed
-      at: 0.158379
-      value: 16.2227
+      at: 0.149038
+      value: 16.9628
       unit: m/s
   ascend_speed:
     parameter: density
@@ -66,15 +66,18 @@ scenarios:
     value_rel_tol: 0.5
     special_points:
     - kind: SAT
+      name: elevator_min
+      at: 0.0775147
+    - kind: SAT
       name: throttle_max
-      at: 0.462263
+      at: 0.462271
     designed_points:
     - criterion: minimum throttle
-      at: 0.075
-      value: 0.160196
+      at: 0.0775147
+      value: 0.161192
       unit: '-'
     - criterion: maximum airspeed
-      at: 0.075
+      at: 0.0775147
       value: 13.5
       unit: m/s
   descend:
@@ -93,23 +96,23 @@ scenarios:
     value_rel_tol: 0.5
     special_points:
     - kind: H
-      at: 0.10929
+      at: 0.0900818
     designed_points:
     - criterion: minimum throttle
-      at: 0.109777
+      at: 0.0900818
       value: 0.5
       unit: '-'
     - criterion: maximum airspeed
-      at: 0.109777
-      value: 15.5587
+      at: 0.0900818
+      value: 17.0103
       unit: m/s
     - criterion: minimum turn radius
       at: 1.2256
-      value: 953.323
+      value: 938.716
       unit: m
     - criterion: maximum turn rate
-      at: 0.565585
-      value: 0.461807
+      at: 0.562778
+      value: 0.480562
       unit: deg/s
   descend_speed:
     parameter: density
@@ -119,15 +122,18 @@ scenarios:
     value_rel_tol: 0.5
     special_points:
     - kind: SAT
+      name: elevator_max
+      at: 0.0795669
+    - kind: SAT
       name: throttle_max
-      at: 0.462313
+      at: 0.462319
     designed_points:
     - criterion: minimum throttle
-      at: 0.075
-      value: 0.159312
+      at: 0.0795669
+      value: 0.165459
       unit: '-'
     - criterion: maximum airspeed
-      at: 0.075
+      at: 0.0795669
       value: 13.5
       unit: m/s
   level_to_turn:
@@ -141,55 +147,55 @@ scenarios:
   level_turn:
     parameter: elevator
     unit: deg
-    tolerance: 6.3898
+    tolerance: 6.64565
     designed_tolerance: null
     value_rel_tol: 0.5
     special_points:
     - kind: SAT
       name: V_max
-      at: 4.44081
+      at: 3.4174
     - kind: H
-      at: 6.7421
+      at: 5.06903
     - kind: SAT
       name: throttle_max
-      at: 8.41836
+      at: 8.33403
     designed_points:
     - criterion: minimum throttle
       at: 30.0
-      value: 0.638465
+      value: 0.733818
       unit: '-'
     - criterion: maximum airspeed
-      at: 8.41836
-      value: 14.2519
+      at: 8.33403
+      value: 14.169
       unit: m/s
     - criterion: minimum turn radius
       at: 30.0
-      value: 720.946
+      value: 710.818
       unit: m
     - criterion: maximum turn rate
-      at: 8.41836
-      value: 1.13025
+      at: 8.33403
+      value: 1.13932
       unit: deg/s
   straight_level:
     parameter: elevator
     unit: deg
-    tolerance: 6.08273
+    tolerance: 6.12269
     designed_tolerance: null
     value_rel_tol: 0.5
     special_points:
     - kind: SAT
       name: V_max
-      at: 0.669098
+      at: 0.509232
     - kind: H
-      at: 1.06148
+      at: 0.783455
     designed_points:
     - criterion: minimum throttle
       at: 25.0
-      value: 0.11404
+      value: 0.133114
       unit: '-'
     - criterion: maximum airspeed
-      at: 1.06627
-      value: 16.081
+      at: 0.783455
+      value: 17.3463
       unit: m/s
   brusselator:
     parameter: B

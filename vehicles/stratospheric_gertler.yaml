@@ -35,27 +35,31 @@ mass:
   # The paper's b_z (Eqs. 17-18) = CB above CG, the pendulum arm. FITTED, uncertain: the case study's
   # a_z − b_z = 1.57 m cannot reproduce the paper's trims with a physical tail (it implies a 10 m
   # elevator arm), the literal reading of assumption 2 (a_z = 0, b_z = 16.43 m) fits worse;
-  # the trim fit of tests/model/study_paper.py gives 9.5 m (a full refit gives 11.3 m but moves the level Hopf). Calibration key.
-  pendulum_arm_m: 9.47
+  # Calibration key. Every FITTED value of this file comes from one run of
+  #   airship calibrate reference/calibration.yaml --vehicle vehicles/stratospheric_gertler.yaml
+  # on the calibration trims only (± = the fit's 1σ; large where those trims do not separate two keys).
+  pendulum_arm_m: 11.3253  # FITTED (±0.65)
   heaviness_N: 0.0                # neutral buoyancy, paper assumption 5
 propulsion:
   mode: thrust                    # T = throttle * max_thrust_N; scenarios switch to "power" for the climb
   max_thrust_N: 6000.0            # the paper's figure
-  # P_m of Eq. 32: FITTED to the minimum-time climb trim (Eqs. 34-35); vehicle.md's C_D estimate gives
-  # 70-80 kW, the fit with this aerodynamic model 68 kW
-  max_power_W: 68100.0
+  # P_m of Eq. 32 (set by the minimum-time climb, Eqs. 34-35); vehicle.md's C_D estimate gives 70-80 kW
+  max_power_W: 73241.0  # FITTED (±5.4e+03)
   efficiency: 1.0                 # paper: "propeller and motor efficiency is 1"
-  # d_z: FITTED (level family V(δe), Eqs. 40-41 and 26-27); thrusters below the hull axis towards the
-  # gondola (the CG is 18 m below the CV), physically anywhere in 0..28 m
-  thruster_below_cv_m: 11.6
+  # d_z: thrusters below the hull axis towards the gondola (the CG is 18 m below the CV), physically
+  # anywhere in 0..28 m
+  thruster_below_cv_m: 9.21367  # FITTED (±2.1)
   tilt_min_deg: -90.0
   tilt_max_deg: 90.0
 aerodynamics:
   model: jones_delaurier
   axial_drag_coefficient: 0.03    # case study C_D at trim (reference S)
   incidence_drag_coefficient: 0.0     # J&D's C_X2; the trim fit drives it to 0 (range 0..0.3)
-  hull_potential_efficiency: 0.916    # η_k on the Munk terms; fitted (J&D use ~1)
-  crossflow_drag_coefficient: 0.1     # C_dc; fitted, at its lower bound (literature 0.3..1.2 at high Re)
+  hull_potential_efficiency: 0.929864  # FITTED (±0.044); η_k on the Munk terms (J&D use ~1)
+  # C_dc: from an earlier trim fit, at its lower bound (literature 0.3..1.2 at high Re); not in the fit
+  # block: fitting it and the three constants below too gives χ² 7.6 instead of 74 but makes the
+  # V = 13.5 m/s climb infeasible below ρ = 0.083 (docs/paper-reproduction.md)
+  crossflow_drag_coefficient: 0.1
   fins:
     # ASSUMED geometry (the case study gives none): span = half the hull radius x 1, i.e. 28 m, root chord
     # 15 % of the hull length, taper 0.5, root trailing edge at 98 % of the length: typical of HAA designs
@@ -64,23 +68,23 @@ aerodynamics:
     tip_chord_m: 17.0
     trailing_edge_from_nose_m: 222.0
     # lift slope derived (Helmbold, aspect ratio 2 span²/area = 2.2 -> 2.78 /rad)
-    efficiency: 0.5353  # η_f, FITTED (hull boundary layer / interference; literature 0.3..1)
+    efficiency: 0.552429  # FITTED (±7, not separated from the cant); η_f (hull boundary layer / interference; literature 0.3..1)
     # Γ of the X tail from the horizontal, FITTED: 45° would make pitch and yaw symmetric, but the paper's
     # pitch Hopf (net C_mα > 0) with stable yaw needs more yaw than pitch stiffness from the fins.
-    # With the standard rudder sign (issue 6) the fit gives C_nβ(β=0) ≈ −0.14 /rad (pitch fin force and elevator moment kept), close to the case
-    # study's −0.144 /rad (was −0.435 /rad with Γ = 57.7°, η_f = 0.417: a directional divergence in turns)
-    cant_deg: 61.86
-  elevator_effectiveness: 0.3457   # τ_e, FITTED (flap-type surfaces: 0.3..0.7)
-  rudder_effectiveness: 0.33       # τ_r, FITTED to δr = −27.6° at the tight turn (standard sign: +δr nose-left)
-  aileron_effectiveness: 0.4906     # τ_a, FITTED: full aileron (30°) gives |φ| ≈ 5° (paper Sect. 4.2)
-  hull_pitch_damping: -3.0         # C_mq of the hull per q c/2V, FITTED (at bound; the case study's
+    # With the standard rudder sign (issue 6) the fit gives C_nβ(β=0) ≈ −0.11 /rad (the case
+    # study: −0.144 /rad; −0.435 /rad with the old rudder sign made every turn a directional divergence)
+    cant_deg: 62.4433  # FITTED (±1.9e+02, not separated from the fin efficiency)
+  elevator_effectiveness: 0.36966   # FITTED (±2.4); τ_e (flap-type surfaces: 0.3..0.7)
+  rudder_effectiveness: 0.332262    # FITTED (±9); τ_r, set by δr = −27.6° at the tight turn (+δr nose-left)
+  aileron_effectiveness: 0.490725   # FITTED (±0.23); τ_a (full aileron, 30°, gives |φ| ≈ 5°: paper Sect. 4.2)
+  hull_pitch_damping: -3.0         # C_mq of the hull per q c/2V, from an earlier trim fit (at bound; the case study's
                                    # total C_mq = −0.065 is in an unknown normalisation)
-  hull_yaw_damping: -3.0           # C_nr of the hull per r b/2V, FITTED (at its bound: the turn's stability wants more)
+  hull_yaw_damping: -3.0           # FITTED, at its bound: C_nr of the hull per r b/2V (the turn's stability wants more)
   hull_roll_damping: -0.002        # case study C_lp (per p b/2V assumed)
   # C_lβ: an EFFECTIVE roll term, FITTED (δa ≈ −16° at β = −25°). Not the gondola: a side force below the CV
   # gives C_lβ > 0 in our axes. Only C_lβ/C_lδa enters the paper's trims (φ = q = 0), so the sign of the
   # paper's aileron is not identifiable; flipping both changes no trim (test_paper_study.py).
-  roll_due_to_sideslip_per_rad: -0.0968
+  roll_due_to_sideslip_per_rad: -0.0969216  # FITTED (±1.2; only C_lβ/C_lδa is determined)
 limits:
   fin_deflection_deg: 30.0
   airspeed_max_mps: 25.0

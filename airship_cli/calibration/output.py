@@ -27,7 +27,7 @@ def fitted_vehicle_text(vehicle, values: dict[str, float], sigmas: dict[str, flo
         path = tuple(key.split("."))
         number = doc.lines.get(path)
         leaf = re.escape(path[-1])
-        pattern = re.compile(rf"^(?P<head>\s*{leaf}\s*:\s*)(?P<value>[^#\s{{}}\[\],][^#]*?)(?P<gap>\s*)"
+        pattern = re.compile(rf"^(?P<head>\s*{leaf}[ \t]*:[ \t]*)(?P<value>[^#\s{{}}\[\],][^#\r\n]*?)(?P<gap>[ \t]*)"
                              rf"(?P<comment>#.*)?(?P<end>\r?\n?)$")
         found = pattern.match(lines[number - 1]) if number is not None else None
         if found is None:

@@ -108,11 +108,15 @@ def _hopfs(branch):
 
 
 def compare(vehicle=None, simulate: bool = True, paper: dict | None = None) -> Comparison:
-    """All rows of the comparison for ``vehicle`` (default: the shipped default vehicle)."""
+    """All rows of the comparison for ``vehicle`` (default: the shipped default vehicle).
+
+    The open-loop flights (``simulate``) fly the shipped simulation scenarios, which name the shipped
+    vehicle: they run only for the default, and a note says so for any other vehicle."""
     from airship_cli.calibration.solve import TargetSolver
     from airship_cli.model import load_vehicle
 
     paper = paper or load_paper()
+    shipped = vehicle is None
     vehicle = vehicle or load_vehicle("stratospheric_gertler")
     tol = paper["tolerances"]
     cmp = Comparison()
@@ -148,8 +152,10 @@ def compare(vehicle=None, simulate: bool = True, paper: dict | None = None) -> C
             _add(cmp, name, where, role, f"Hopf at {at_key}", at_value, ours,
                  float(tol["hopf_fraction_of_range"]) * span, note=note)
     _findings(cmp, paper, vehicle, cache)
-    if simulate:
+    if simulate and shipped:
         _simulations(cmp, paper, vehicle)
+    elif simulate:
+        cmp.notes["simulation"] = "open-loop flights not run: their scenarios fly the shipped vehicle"
     cmp.branches = {k: v for k, v in cache.items() if not k.endswith(":scenario")}
     return cmp
 
@@ -230,6 +236,11 @@ def _findings(cmp: Comparison, paper: dict, vehicle, cache: dict) -> None:
     sat = [sp for sp in br.special_points if sp.kind == "SAT" and sp.name == "throttle_max"]
     _add(cmp, "speed_climb_throttle", spec["where"], spec["role"], "density_kgpm3 where η = 1", 0.45,
          sat[0].parameter if sat else math.nan, 0.05 * 0.45, note="the paper: 'above 0.45'")
+    spec = f["speed_climb_feasible"]
+    feasible = np.asarray(br.feasible, bool)
+    lowest = float(np.min(br.parameter[feasible])) if feasible.any() else math.nan
+    _add(cmp, "speed_climb_feasible", spec["where"], spec["role"], "lowest feasible density_kgpm3", 0.075,
+         lowest, 0.05 * 0.075, note="every control within its limits on the V = 13.5 m/s, γ = 3° branch")
     spec = f["bank_and_skid_authority"]
     bank, skid = _authority(vehicle)
     _add(cmp, "bank_and_skid_authority", spec["where"], spec["role"], "phi_deg at full aileron", 5.0, bank, 1.0,

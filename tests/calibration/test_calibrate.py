@@ -70,6 +70,20 @@ def test_fitted_vehicle_text_keeps_comments_and_loads():
     assert "# case study" in text     # other comments untouched
 
 
+def test_fitted_vehicle_text_keeps_the_line_break_of_a_key_without_comment():
+    text = "name: t\nmass:\n  mass_kg: 1.0\n  gravity_mps2: 9.81\n"
+
+    class Doc:
+        lines = {("mass", "mass_kg"): 3}
+
+    class Fake:
+        _doc, source, source_text = Doc(), "t.yaml", text
+
+    out = fitted_vehicle_text(Fake(), {"mass.mass_kg": 2.5}, {"mass.mass_kg": 0.1}, label="t")
+    assert out.splitlines()[2] == "  mass_kg: 2.5  # FITTED (t, ±0.1)"
+    assert out.splitlines()[3] == "  gravity_mps2: 9.81"
+
+
 def test_calibration_targets_agree_with_paper_yaml():
     paper = yaml.safe_load((REPO_DIR / "reference" / "paper.yaml").read_text())
     cal = yaml.safe_load((REPO_DIR / "reference" / "calibration.yaml").read_text())

@@ -40,8 +40,9 @@ def test_bad_scenario_exit_code_and_key(tmp_path, old, new, key, command):
 
 
 def test_unreachable_start_is_invalid_input(tmp_path):
-    # beta = -80 deg cannot be trimmed with the rudder: no starting trim exists
-    text = BASE.replace("beta_deg: -25.0", "beta_deg: -80.0")
+    # beta = -150 deg (tail first) cannot be trimmed with any control: no starting trim exists
+    # (beta = -80 deg was used before the recalibration of issue 6 found a trim, with delta_a = -52 deg)
+    text = BASE.replace("beta_deg: -25.0", "beta_deg: -150.0")
     path = tmp_path / "s.yaml"
     path.write_text(text)
     res = runner.invoke(app, ["continue", str(path), "-o", str(tmp_path / "o.h5")])

@@ -13,7 +13,7 @@ from airship_cli.simulation import run_simulation, simulation_from_text
 DATA = Path(__file__).resolve().parent / "data"
 GENTLE_TURN = DATA / "gentle_turn.yaml"
 STABLE_LEVEL = "{scenario: straight_level.yaml, pick: {parameter_deg: 1.3145}}"
-UNSTABLE_LEVEL = "{scenario: straight_level.yaml, pick: {parameter_deg: 0.8}}"
+UNSTABLE_LEVEL = "{scenario: straight_level.yaml, pick: {parameter_deg: 0.6}}"   # Hopf at 0.78 deg
 
 
 def sim_text(initial: str, phases: str, extra: str = "", name: str = "t") -> str:
