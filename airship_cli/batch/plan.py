@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from airship_cli.batch.fingerprint import fingerprint
 from airship_cli.batch.sweep import expand_sweep, is_sweep
 from airship_cli.batch.tasks import Kind, Task, kind_of
 from airship_cli.errors import InputError, ScenarioError
@@ -35,11 +36,20 @@ def _kind(doc: YamlDocument) -> Kind:
     return kind
 
 
+def _inputs(kind: Kind, text: str, scenario) -> str:
+    """The task's fingerprint; "" (never reused) when a file it reads cannot be read now."""
+    try:
+        return fingerprint(text, kind.inputs(scenario))
+    except (OSError, InputError):
+        return ""
+
+
 def _scenario_task(doc: YamlDocument) -> Task:
     kind = _kind(doc)
     base_dir = Path(doc.source).resolve().parent
     scenario = kind.validate(doc.text, doc.source, base_dir)
-    return Task(name=scenario.name, kind=kind.name, text=doc.text, source=doc.source, base_dir=str(base_dir))
+    return Task(name=scenario.name, kind=kind.name, text=doc.text, source=doc.source, base_dir=str(base_dir),
+                inputs=_inputs(kind, doc.text, scenario))
 
 
 def _task_error(sweep: YamlDocument, task_name: str, keys: list[str], exc: InputError) -> ScenarioError:
@@ -63,11 +73,12 @@ def _sweep_tasks(doc: YamlDocument) -> list[Task]:
     for item in expanded:
         source = f"{doc.source} [{item.name}]"
         try:
-            kind.validate(item.text, source, base_dir)
+            scenario = kind.validate(item.text, source, base_dir)
         except InputError as exc:
             raise _task_error(doc, item.name, [k for k, _ in item.values], exc) from None
         tasks.append(Task(name=item.name, kind=kind.name, text=item.text, source=source,
-                          base_dir=str(base_dir), values=item.values))
+                          base_dir=str(base_dir), values=item.values,
+                          inputs=_inputs(kind, item.text, scenario)))
     return tasks
 
 

@@ -2,8 +2,9 @@
 
 Workers receive plain tasks and return outcomes (a result file's bytes and digest, or an error);
 only this client writes into the output folder, each file atomically (temporary name, then rename),
-so an interrupt never leaves a half-written file. A task
-whose result file exists, reads back and was made from the same scenario text is not run again.
+so an interrupt never leaves a half-written file. A task whose result file exists, reads back and
+carries the task's input fingerprint (:mod:`.fingerprint`: tool version, scenario text, vehicle and
+referenced files) is not run again.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from airship_cli.batch.fingerprint import store_fingerprint, stored_fingerprint
 from airship_cli.batch.plan import BatchPlan
 from airship_cli.batch.tasks import CACHED, FAILED, NOT_RUN, OK, Outcome, Task, kinds, run_task
 from airship_cli.errors import AirshipError, InputError, RunError
@@ -72,8 +74,8 @@ def _prepare(out_dir: str | Path) -> Path:
 
 
 def _cached(task: Task, path: Path) -> tuple[Outcome, Any] | None:
-    """A complete result of this very task (same scenario text), or None."""
-    if not path.is_file():
+    """A complete result of this very task (same inputs fingerprint and scenario text), or None."""
+    if not path.is_file() or not task.inputs or stored_fingerprint(path) != task.inputs:
         return None
     kind = kinds()[task.kind]
     try:
@@ -98,6 +100,8 @@ def _store(task: Task, outcome: Outcome, out_dir: Path) -> tuple[Outcome, Any]:
     try:
         with atomic_path(result_path(out_dir, task), overwrite=True) as tmp:
             tmp.write_bytes(outcome.payload)
+            if task.inputs:
+                store_fingerprint(tmp, task.inputs)
     except (AirshipError, OSError) as exc:
         return replace(outcome.stored(), status=FAILED, error=f"cannot write the result: {exc}",
                        error_type=type(exc).__name__), None

@@ -42,6 +42,8 @@ def simulation_digest(result) -> SimulationDigest:
 
 def simulation_kind() -> Kind | None:
     """The simulation kind (None when this installation has no simulation engine)."""
+    from airship_cli.batch.fingerprint import simulation_inputs
+
     try:
         from airship_cli.results.hdf5_sim import read_simulation, write_simulation
         from airship_cli.simulation import run_simulation, simulation_from_text
@@ -53,4 +55,5 @@ def simulation_kind() -> Kind | None:
 
     return Kind(name="simulation", detect=lambda data: data.get("kind") == "simulation",
                 validate=lambda text, source, base: simulation_from_text(text, source, base),
-                run=run_simulation, write=write, read=read_simulation, digest=simulation_digest)
+                run=run_simulation, write=write, read=read_simulation, digest=simulation_digest,
+                inputs=simulation_inputs)

@@ -34,6 +34,7 @@ class Task:
     source: str                                 # where the text came from (for messages)
     base_dir: str                               # resolves relative paths inside the text
     values: tuple[tuple[str, Any], ...] = ()    # sweep key -> value as written (empty for plain files)
+    inputs: str = ""                            # fingerprint of everything the run reads ("" = unknown)
 
 
 @dataclass(frozen=True)
@@ -65,10 +66,12 @@ class Kind:
     write: Callable[[Any, Path], Any]              # result -> file (the kind's own writer)
     read: Callable[[Path], Any]                    # file -> result (raises when incomplete or foreign)
     digest: Callable[[Any], Any]                   # result -> what the batch summary keeps of it
+    inputs: Callable[[Any], list[bytes]] = lambda scenario: []   # the files a run reads besides its text
 
 
 def _continuation_kind() -> Kind:
     from airship_cli.batch.digest import digest
+    from airship_cli.batch.fingerprint import continuation_inputs
     from airship_cli.maneuver import run_continuation
     from airship_cli.results import read_result, write_result
     from airship_cli.scenario import scenario_from_text
@@ -81,6 +84,7 @@ def _continuation_kind() -> Kind:
         write=lambda result, path: write_result(result, path, overwrite=True),
         read=read_result,
         digest=digest,
+        inputs=continuation_inputs,
     )
 
 

@@ -144,7 +144,8 @@ def batch_command(
     quiet: Annotated[bool, typer.Option("-q", "--quiet", help="Print only the final line.")] = False,
 ) -> None:
     """Run many scenarios (or every combination of a sweep) on Dask; write one HDF5 file per task and
-    summary.h5. A re-run skips tasks whose complete result exists."""
+    summary.h5. A re-run skips tasks whose complete result exists and was made from the same inputs
+    (tool version, scenario text, vehicle file, the scenarios and result files a flight uses)."""
     from airship_cli.batch import plan_batch, run_batch
     from airship_cli.batch.expected import expected_from_report
     from airship_cli.batch.expected import write_expected as write_entries

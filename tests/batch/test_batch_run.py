@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import h5py
 import numpy as np
@@ -10,6 +11,8 @@ import pytest
 
 from airship_cli.batch import CACHED, FAILED, NOT_RUN, OK, plan_batch, read_summary, run_batch
 from airship_cli.batch.digest import digest
+from airship_cli.batch.fingerprint import ATTRIBUTE, fingerprint
+from airship_cli.resources import scenarios_dir
 from airship_cli.results import read_result
 from tests.batch.conftest import hopf_rho, level_turn_sweep, write_sweep
 from tests.maneuver.synthetic import synthetic_result
@@ -134,3 +137,57 @@ def test_a_simulation_scenario_is_a_task_too(tmp_path, scheduler):
     summary = read_summary(report.summary_path)
     assert summary.tasks["kind"][0] == "simulation" and summary.tasks["note"][0].startswith("flight ")
     assert summary.tasks["n_points"][0] == -1  # the continuation columns do not apply
+
+
+def _level_turn_with_own_vehicle(folder):
+    from airship_cli.resources import REPO_DIR
+
+    vehicle = folder / "vehicle.yaml"
+    vehicle.write_text((REPO_DIR / "vehicles" / "stratospheric_gertler.yaml").read_text())
+    text = (scenarios_dir() / "level_turn.yaml").read_text().replace("vehicle: stratospheric_gertler",
+                                                                      "vehicle: vehicle.yaml")
+    text = text.replace("max_points: 400", "max_points: 30")
+    scenario = folder / "turn.yaml"
+    scenario.write_text(text)
+    return scenario, vehicle
+
+
+def test_a_result_made_with_another_vehicle_file_is_run_again(tmp_path, scheduler):
+    scenario, vehicle = _level_turn_with_own_vehicle(tmp_path)
+    out = tmp_path / "out"
+    assert statuses(run_batch(plan_batch([scenario]), out, scheduler=scheduler)) == [OK]
+    assert statuses(run_batch(plan_batch([scenario]), out, scheduler=scheduler)) == [CACHED]
+    vehicle.write_text(re.sub(r"pendulum_arm_m: [0-9.]+", "pendulum_arm_m: 10.0", vehicle.read_text()))
+    assert statuses(run_batch(plan_batch([scenario]), out, scheduler=scheduler)) == [OK]  # same text, new vehicle
+    assert statuses(run_batch(plan_batch([scenario]), out, scheduler=scheduler)) == [CACHED]
+
+
+def test_a_result_without_a_fingerprint_is_not_trusted(tmp_path, scheduler):
+    plan = plan_batch([write_sweep(tmp_path, "model.parameters.sigma: [10]")])
+    out = tmp_path / "out"
+    run_batch(plan, out, scheduler=scheduler)
+    with h5py.File(out / f"{plan.tasks[0].name}.h5", "r+") as f:   # as written by an older version
+        del f.attrs[ATTRIBUTE]
+    assert statuses(run_batch(plan, out, scheduler=scheduler)) == [OK]
+
+
+def test_the_fingerprint_of_a_simulation_covers_the_scenarios_and_vehicle_it_flies(tmp_path):
+    from airship_cli.batch.tasks import kinds
+    from airship_cli.simulation import load_simulation
+
+    scenario, vehicle = _level_turn_with_own_vehicle(tmp_path)
+    sim_file = tmp_path / "sim.yaml"
+    sim_file.write_text("kind: simulation\nname: s\ninitial:\n"
+                        "  trim: {scenario: turn.yaml, pick: {parameter_deg: 18.0}}\n"
+                        "phases:\n  - {name: hold, hold: {}, until: {time_s: 10}}\n")
+    kind = kinds()["simulation"]
+
+    def fp():
+        return fingerprint(sim_file.read_text(), kind.inputs(load_simulation(sim_file)))
+
+    first = fp()
+    assert fp() == first
+    scenario.write_text(scenario.read_text().replace("max_points: 30", "max_points: 31"))
+    second = fp()
+    vehicle.write_text(re.sub(r"pendulum_arm_m: [0-9.]+", "pendulum_arm_m: 10.0", vehicle.read_text()))
+    assert len({first, second, fp()}) == 3
