@@ -15,6 +15,7 @@ import numpy as np
 from matplotlib.lines import Line2D
 
 from airship_cli.plotting import style
+from airship_cli.plotting.labels import LABEL_GID
 from airship_cli.plotting.sources import Quantity, Source, point_value
 
 
@@ -69,7 +70,7 @@ def draw_points(ax, source: Source, x: Quantity, y: Quantity) -> set[str]:
                 markeredgecolor="black", markeredgewidth=0.6, zorder=5,
                 label=f"_point {point.kind} {point.name}")
         ax.annotate(point_text(point), (px, py), xytext=(4, 4), textcoords="offset points", fontsize=7,
-                    zorder=6)
+                    zorder=6, gid=LABEL_GID)
         drawn.add(point.kind)
     return drawn
 

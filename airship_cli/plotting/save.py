@@ -6,6 +6,7 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
+from airship_cli.plotting.labels import separate_labels
 from airship_cli.plotting.style import DPI, plot_context
 
 FORMATS = ("png", "svg", "pdf")
@@ -24,5 +25,6 @@ def save_figure(fig: Figure, path: str | Path, fmt: str | None = None) -> Path:
     if fmt not in FORMATS:
         raise ValueError(f"unknown figure format {fmt!r}; use one of {', '.join(FORMATS)}")
     with plot_context():
+        separate_labels(fig)
         fig.savefig(path, format=fmt, dpi=DPI, metadata=_METADATA[fmt])
     return path

@@ -1,0 +1,55 @@
+"""Labels of nearby special points are lifted apart (pure placement, then on a saved figure)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from airship_cli.plotting import default_figures, save_figure
+from airship_cli.plotting.labels import LABEL_GID, stack_offsets
+from tests.plotting import synthetic as syn
+
+
+def test_disjoint_boxes_stay_where_they_are():
+    assert stack_offsets([(0, 0, 10, 5), (20, 0, 30, 5), (0, 10, 10, 15)]) == [0.0, 0.0, 0.0]
+
+
+def test_a_box_on_another_is_lifted_by_its_height_and_the_gap():
+    assert stack_offsets([(0, 0, 10, 5), (2, 1, 12, 6)], gap=1.0) == [0.0, 6.0]
+
+
+def test_three_boxes_at_one_place_are_stacked():
+    lifts = stack_offsets([(0, 0, 10, 5)] * 3, gap=1.0)
+    assert sorted(lifts) == [0.0, 6.0, 12.0]
+
+
+def test_a_lifted_box_also_clears_a_box_above_it():
+    # the second box would land on the third one: it moves on past it
+    lifts = stack_offsets([(0, 0, 10, 5), (1, 0, 11, 5), (0.5, 6.5, 10.5, 11.5)], gap=1.0)
+    boxes = [(b[0], b[1] + s, b[2], b[3] + s) for b, s in
+             zip([(0, 0, 10, 5), (1, 0, 11, 5), (0.5, 6.5, 10.5, 11.5)], lifts, strict=True)]
+    for i in range(3):
+        for j in range(i + 1, 3):
+            a, b = boxes[i], boxes[j]
+            assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3])
+
+
+def test_labels_of_coincident_points_do_not_overlap_in_the_saved_figure(tmp_path):
+    branch = syn.airship_branch()
+    lp = branch.special_points[0]
+    twin = dataclasses.replace(lp, kind="H", name="H")          # a Hopf on the fold's very point
+    branch = dataclasses.replace(branch, special_points=(lp, twin))
+    fig = default_figures(syn.continuation([branch]))["states"]
+    save_figure(fig, tmp_path / "f.png")
+    renderer = fig.canvas.get_renderer()
+    checked = 0
+    for ax in fig.axes:
+        labels = [t for t in ax.texts if t.get_gid() == LABEL_GID]
+        if len(labels) < 2:
+            continue
+        a, b = (t.get_window_extent(renderer) for t in labels)
+        assert not a.overlaps(b)
+        assert abs(a.y0 - b.y0) == pytest.approx(a.height + 1.0, abs=1.0)
+        checked += 1
+    assert checked == 8          # every state panel shows both labels
