@@ -662,9 +662,9 @@ rows:
   quantity: beta_deg at full rudder
   role: held_out
   paper: 30.0
-  ours: 10.838391698
+  ours: 31.699118405
   tolerance: 3.0
-  met: false
+  met: true
 - item: simulated_turn_radius
   quantity: turn_radius_m
   role: held_out

@@ -243,38 +243,49 @@ def _findings(cmp: Comparison, paper: dict, vehicle, cache: dict) -> None:
          lowest, 0.05 * 0.075, note="every control within its limits on the V = 13.5 m/s, γ = 3° branch")
     spec = f["bank_and_skid_authority"]
     bank, skid = _authority(vehicle)
+    note = "largest on the stable trims, {} continued to ±30° with the other controls at the cruise trim"
     _add(cmp, "bank_and_skid_authority", spec["where"], spec["role"], "phi_deg at full aileron", 5.0, bank, 1.0,
-         note="level trim at the cruise elevator and throttle, δa = 30°")
+         note=note.format("δa"))
     _add(cmp, "bank_and_skid_authority", spec["where"], spec["role"], "beta_deg at full rudder", 30.0, skid, 3.0,
-         note="δr = ±30° with γ = φ = 0 held (throttle, aileron freed)")
+         note=note.format("δr"))
 
 
 def _authority(vehicle) -> tuple[float, float]:
-    """|φ| with full aileron (other controls at the cruise trim) and |β| at full rudder in level flight."""
-    from airship_cli.calibration.solve import TargetSolver
-    from airship_cli.calibration.targets import targets_from_text
+    """Largest |φ| (aileron) and |β| (rudder) of the paper's "standard bifurcation analysis": the one
+    surface continued over ±30° with every other control at the cruise trim (Eqs. 40-41), no
+    constraint; the largest value on the stable segment of trims through zero deflection."""
+    return (_largest_on_stable_segment(vehicle, "aileron", "phi"),
+            _largest_on_stable_segment(vehicle, "rudder", "beta"))
 
-    solver = TargetSolver()
-    text = yaml.safe_dump({"name": "authority", "targets": [
-        {"name": "bank", "kind": "trim", "at": {"aileron_deg": 30.0}, "stable": True, "scenario": {
-            "vehicle": "stratospheric_gertler",
-            "condition": {"density_kgpm3": 0.075, "controls": {"tilt_deg": 0.0, "throttle": 0.1913,
-                                                                "elevator_deg": 1.3145, "rudder_deg": 0.0}},
-            "continuation": {"parameter": "aileron_deg", "start": 30.0, "range": [-30.0, 30.0]}}},
-        {"name": "skid", "kind": "trim", "at": {"rudder_deg": 30.0}, "stable": True, "scenario": {
-            "vehicle": "stratospheric_gertler",
-            "condition": {"density_kgpm3": 0.075, "controls": {"tilt_deg": 0.0, "elevator_deg": 1.3145}},
-            "constraints": {"gamma_deg": 0.0, "phi_deg": 0.0}, "free": ["throttle", "aileron"],
-            "continuation": {"parameter": "rudder_deg", "start": 30.0, "range": [-30.0, 30.0]}}}]})
-    t_bank, t_skid = targets_from_text(text, "authority", REPO_DIR).targets
-    out = []
-    for t, name in ((t_bank, "phi"), (t_skid, "beta")):
-        # walk the deflection up from zero so that the trim stays on the physical branch
-        sol = None
-        for deflection in np.linspace(3.0, 30.0, 10):
-            sol = solver.trim(t, vehicle, parameter=deflection * DEG) or sol
-        out.append(abs(sol.value(name)) / DEG if sol is not None else math.nan)
-    return out[0], out[1]
+
+def _largest_on_stable_segment(vehicle, surface: str, state: str) -> float:
+    from dataclasses import replace
+
+    from airship_cli.maneuver import run_continuation
+    from airship_cli.scenario import scenario_from_text
+
+    controls = {"tilt_deg": 0.0, "throttle": 0.1913, "elevator_deg": 1.3145, "aileron_deg": 0.0,
+                "rudder_deg": 0.0}
+    controls.pop(f"{surface}_deg")
+    text = yaml.safe_dump({
+        "name": f"{surface}_authority", "vehicle": "stratospheric_gertler",
+        "condition": {"density_kgpm3": 0.075, "controls": controls},
+        "continuation": {"parameter": f"{surface}_deg", "start": 0.0, "range": [-30.0, 30.0],
+                         "direction": "both", "step": {"initial": 0.01, "min": 1.0e-7, "max": 0.05},
+                         "max_points": 800}}, sort_keys=False)
+    sc = scenario_from_text(text, f"{surface}_authority", REPO_DIR)
+    branch = run_continuation(replace(sc, system=replace(sc.system, vehicle=vehicle))).branches["main"]
+    deflection, values = np.abs(branch.parameter), np.abs(_column(branch, state))
+    stable = np.asarray(branch.stable, bool)
+    i = int(np.argmin(deflection + 10.0 * values))          # the trim at zero deflection
+    if not stable[i]:
+        return math.nan
+    lo, hi = i, i
+    while lo > 0 and stable[lo - 1]:
+        lo -= 1
+    while hi + 1 < stable.size and stable[hi + 1]:
+        hi += 1
+    return float(np.max(values[lo:hi + 1])) / DEG
 
 
 def _simulations(cmp: Comparison, paper: dict, vehicle) -> None:

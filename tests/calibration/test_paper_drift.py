@@ -50,3 +50,14 @@ def test_paper_simulations_have_not_drifted():
     cmp = compare(simulate=True)
     rows = [r for r in cmp.rows if r.item in ("simulated_turn_radius", "helical_climb_excursion")]
     assert not _check(rows, recorded)
+
+
+def test_full_rudder_skid_is_the_standard_bifurcation_analysis_of_the_paper():
+    # Sect. 4.2: "standard bifurcation analysis" = one surface continued, the others at the cruise trim.
+    # Holding γ = φ = 0 with throttle and aileron freed (the first version) gave 10.8° instead.
+    from airship_cli.calibration.paper import _authority
+    from airship_cli.model import load_vehicle
+
+    bank, skid = _authority(load_vehicle("stratospheric_gertler"))
+    assert 27.0 <= skid <= 33.0           # paper: ±30° at full rudder
+    assert 3.0 <= bank <= 6.0             # paper: about ±5° at full aileron
