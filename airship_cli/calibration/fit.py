@@ -2,15 +2,19 @@
 
 The unknowns are dotted vehicle keys with bounds; every residual is (model − measured)/σ, so the
 cost is ½χ². Parameter uncertainties come from the Jacobian at the optimum, cov = s²(JᵀJ)⁻¹ with
-s² = χ²/(m − n) when there are more residuals than unknowns (and s² = 1 otherwise, i.e. the σ are
-taken as absolute). Directions the targets do not determine show up as very large uncertainties.
+s² = χ²/(m − n) when there are more residuals than unknowns and no priors (and s² = 1 otherwise, i.e.
+the σ are taken as absolute, as in a posterior covariance). Directions the targets do not determine
+show up as very large uncertainties.
+A key with a Gaussian prior ({value, sigma} in the targets file) adds the residual (x − value)/sigma
+(target "prior"): the fit becomes a maximum a posteriori estimate, and the prior bounds the
+uncertainty of a key the targets alone leave undetermined.
 """
 
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -75,11 +79,20 @@ class CalibrationResult:
     vehicle: object = field(repr=False, default=None)   # the fitted Vehicle
 
 
+def prior_rows(vehicle, priors: dict[str, tuple[float, float]]) -> list[Row]:
+    """One residual (x − value)/sigma per key with a prior (target "prior")."""
+    rows = []
+    for key, (value, sigma) in priors.items():
+        x = float(vehicle.value(key))
+        rows.append(Row("prior", key, value, x, sigma, (x - value) / sigma))
+    return rows
+
+
 def evaluate(vehicle, targets: Targets | tuple[Target, ...], solver: TargetSolver | None = None) -> Evaluation:
-    """Solve every target for ``vehicle`` and compute its residuals."""
+    """Solve every target for ``vehicle`` and compute its residuals (and those of the priors)."""
     solver = solver or TargetSolver()
     items = targets.targets if isinstance(targets, Targets) else tuple(targets)
-    rows: list[Row] = []
+    rows: list[Row] = prior_rows(vehicle, targets.priors) if isinstance(targets, Targets) else []
     trims: dict[str, TrimSolution | None] = {}
     hopfs: dict[str, float | None] = {}
     for t in items:
@@ -156,6 +169,7 @@ def calibrate(vehicle, targets: Targets, keys: list[str] | None = None, max_eval
     started = time.perf_counter()
     bounds = resolve_bounds(vehicle, targets, keys)
     names = list(bounds)
+    targets = replace(targets, priors={k: v for k, v in targets.priors.items() if k in bounds})
     lo = np.array([bounds[k][0] for k in names])
     hi = np.array([bounds[k][1] for k in names])
     z0 = np.array([float(vehicle.value(k)) for k in names])
@@ -184,7 +198,7 @@ def calibrate(vehicle, targets: Targets, keys: list[str] | None = None, max_eval
     after = evaluate(fitted, targets, solver)
     jac = np.asarray(sol.jac, dtype=float)
     m, n = jac.shape
-    s2 = after.chi2 / (m - n) if m > n else 1.0
+    s2 = after.chi2 / (m - n) if m > n and not targets.priors else 1.0   # priors: σ are absolute
     at_bound = (sol.x <= lo + 1e-6 * width) | (sol.x >= hi - 1e-6 * width)
     free = ~at_bound
     cov = np.full((n, n), np.nan)

@@ -6,6 +6,7 @@ A targets file (YAML) lists what a vehicle must reproduce::
     fit:                                   # the constants to fit; bounds default to the vehicle's
       aerodynamics.rudder_effectiveness: {min: 0.05, max: 1.0}   # own `calibration:` block
       mass.pendulum_arm_m: {}
+      aerodynamics.hull_yaw_damping: {prior: {value: -1.0, sigma: 0.5}}   # optional Gaussian prior
     targets:
       - name: level_cruise
         kind: trim
@@ -25,7 +26,7 @@ A targets file (YAML) lists what a vehicle must reproduce::
 A trim target is solved with the scenario's constraints, freed and fixed controls and flight condition
 at the given parameter value, by the same constrained solver as ``airship continue``. A Hopf target is
 the parameter value where an oscillatory eigenvalue pair of the same constrained branch crosses the
-imaginary axis. Every residual is (model − value)/sigma.
+imaginary axis. Every residual is (model − value)/sigma; a prior adds (x − value)/sigma for its key.
 """
 
 from __future__ import annotations
@@ -56,6 +57,7 @@ class Measured(_Strict):
 class Bound(_Strict):
     min: float | None = None
     max: float | None = None
+    prior: Measured | None = None      # Gaussian prior {value, sigma}: adds (x − value)/sigma to the fit
 
 
 class TargetSpec(_Strict):
@@ -125,6 +127,7 @@ class Targets:
     vehicle: str | None               # path (resolved) or shipped name, None when not given
     fit: dict[str, tuple[float | None, float | None]]
     targets: tuple[Target, ...] = field(default_factory=tuple)
+    priors: dict[str, tuple[float, float]] = field(default_factory=dict)   # key -> (value, sigma)
 
 
 def load_targets(path: str | Path) -> Targets:
@@ -203,16 +206,21 @@ def targets_from_document(doc: YamlDocument, base: Path) -> Targets:
                           sigma_si=None if t.sigma is None else t.sigma * parsed[1].to_si,
                           search_si=search, weight=t.weight, note=t.note, scenario=scenario,
                           overrides=dict(((yaml.safe_load(text).get("condition") or {}).get("vehicle")) or {})))
-    fit = {}
+    fit, priors = {}, {}
     for key, bound in spec.fit.items():
         if bound.min is not None and bound.max is not None and not bound.min < bound.max:
             raise _fail(doc, ("fit", key), "min must be below max")
         fit[key] = (bound.min, bound.max)
+        if bound.prior is not None:
+            lo, hi = bound.min, bound.max
+            if (lo is not None and bound.prior.value < lo) or (hi is not None and bound.prior.value > hi):
+                raise _fail(doc, ("fit", key, "prior", "value"), "the prior value lies outside [min, max]")
+            priors[key] = (bound.prior.value, bound.prior.sigma)
     vehicle = spec.vehicle
     if vehicle is not None and (vehicle.endswith((".yaml", ".yml")) or "/" in vehicle):
         vehicle = str(Path(vehicle) if Path(vehicle).is_absolute() else base / vehicle)
     return Targets(name=spec.name, description=spec.description, source=doc.source, vehicle=vehicle,
-                   fit=fit, targets=tuple(out))
+                   fit=fit, targets=tuple(out), priors=priors)
 
 
 def _with_continuation(text: str, key: str, value: float) -> str:

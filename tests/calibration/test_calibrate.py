@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 from airship_cli.calibration import calibrate, evaluate, fitted_vehicle_text, targets_from_text
 from airship_cli.calibration.solve import TargetSolver
 from airship_cli.cli.app import _register_commands, app
+from airship_cli.errors import InputError
 from airship_cli.model import load_vehicle, vehicle_from_text
 from airship_cli.resources import REPO_DIR
 
@@ -141,3 +142,36 @@ def test_cli_fit_writes_the_vehicle(tmp_path, capsys):
     fitted = load_vehicle(out)
     assert fitted.value("propulsion.max_power_W") < 68100.0        # slower climb needs less power
     assert run_cli(["calibrate", str(path), "--vehicle", "stratospheric_gertler", "-o", str(out)])[0] == 2
+
+
+def test_a_prior_fixes_a_key_the_targets_do_not_determine():
+    # symmetric-flight targets carry no information on the rudder: the fit returns the prior with its σ
+    truth = load_vehicle("stratospheric_gertler")
+    probe = targets_from_text(_targets({"cruise": {"V_mps": {"value": 0, "sigma": 1}},
+                                        "climb": {"V_mps": {"value": 0, "sigma": 1}}}), "probe", REPO_DIR)
+    solver = TargetSolver()
+    climb = solver.trim(probe.targets[1], truth)
+    doc = yaml.safe_load(_targets({"cruise": {"V_mps": {"value": 0, "sigma": 1}},
+                                   "climb": {"V_mps": {"value": climb.value("V"), "sigma": 0.01}}}))
+    doc["targets"] = doc["targets"][1:]
+    doc["fit"] = {"propulsion.max_power_W": {},
+                  "aerodynamics.rudder_effectiveness": {"prior": {"value": 0.4, "sigma": 0.05}}}
+    targets = targets_from_text(yaml.safe_dump(doc), "prior", REPO_DIR)
+    assert targets.priors == {"aerodynamics.rudder_effectiveness": (0.4, 0.05)}
+    start = truth.with_values({"propulsion.max_power_W": 80000.0})
+    result = calibrate(start, targets, max_evaluations=40)
+    got = {k.key: k for k in result.keys}
+    rudder = got["aerodynamics.rudder_effectiveness"]
+    assert rudder.after == pytest.approx(0.4, abs=1e-4)
+    assert rudder.sigma == pytest.approx(0.05, rel=1e-2)
+    assert got["propulsion.max_power_W"].after == pytest.approx(truth.value("propulsion.max_power_W"), rel=2e-3)
+    assert [r.target for r in result.after.rows].count("prior") == 1
+
+
+def test_a_prior_outside_the_bounds_is_invalid_input():
+    text = _targets({"cruise": {"V_mps": {"value": 14.0, "sigma": 1}}, "climb": {"V_mps": {"value": 16, "sigma": 1}}})
+    doc = yaml.safe_load(text)
+    doc["fit"]["propulsion.max_power_W"] = {"min": 4e4, "max": 1e5, "prior": {"value": 2e5, "sigma": 1e4}}
+    with pytest.raises(InputError) as err:
+        targets_from_text(yaml.safe_dump(doc), "t.yaml", REPO_DIR)
+    assert err.value.key == "fit.propulsion.max_power_W.prior.value"
