@@ -175,3 +175,16 @@ def test_a_prior_outside_the_bounds_is_invalid_input():
     with pytest.raises(InputError) as err:
         targets_from_text(yaml.safe_dump(doc), "t.yaml", REPO_DIR)
     assert err.value.key == "fit.propulsion.max_power_W.prior.value"
+
+
+def test_the_shipped_vehicle_is_the_optimum_of_its_calibration_file():
+    # vehicles/stratospheric_gertler.yaml = the output of `airship calibrate reference/calibration.yaml`:
+    # a restart from it must stay there (each key within 1e-3 of its bounds' width)
+    from airship_cli.calibration import load_targets
+
+    vehicle = load_vehicle("stratospheric_gertler")
+    targets = load_targets(REPO_DIR / "reference" / "calibration.yaml")
+    result = calibrate(vehicle, targets, max_evaluations=60)
+    for k in result.keys:
+        assert abs(k.after - k.before) <= 1e-3 * (k.upper - k.lower), k.key
+    assert result.after.chi2 == pytest.approx(result.before.chi2, rel=1e-3)
