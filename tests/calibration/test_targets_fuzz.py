@@ -3,22 +3,19 @@
 from __future__ import annotations
 
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from airship_cli.calibration import targets_from_text
 from airship_cli.errors import InputError
 from airship_cli.resources import REPO_DIR
+from tests.fuzzing import fuzz_settings, yaml_values
 
 BASE = yaml.safe_load((REPO_DIR / "reference" / "calibration.yaml").read_text())
 BASE["fit"]["mass.pendulum_arm_m"] = {"min": 2.0, "max": 18.0, "prior": {"value": 10.0, "sigma": 2.0}}
 
-scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**6, 10**6),
-                    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=12))
-values = st.recursive(scalars, lambda inner: st.one_of(st.lists(inner, max_size=4),
-                                                        st.dictionaries(st.text(max_size=8), inner, max_size=4)),
-                      max_leaves=12)
-FUZZ = settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+values = yaml_values()
+FUZZ = fuzz_settings(100)
 
 
 def _try(text: str) -> None:

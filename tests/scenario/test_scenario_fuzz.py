@@ -9,14 +9,11 @@ from hypothesis import strategies as st
 from airship_cli.errors import InputError
 from airship_cli.resources import scenarios_dir
 from airship_cli.scenario import scenario_from_text
+from tests.fuzzing import yaml_values
 
 BASE = yaml.safe_load((scenarios_dir() / "level_turn.yaml").read_text())
 
-scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**6, 10**6),
-                    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=12))
-values = st.recursive(scalars, lambda inner: st.one_of(st.lists(inner, max_size=4),
-                                                        st.dictionaries(st.text(max_size=8), inner, max_size=4)),
-                      max_leaves=12)
+values = yaml_values()
 
 
 def _try(text: str) -> None:

@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from airship_cli.errors import InputError, ScenarioError
 from airship_cli.resources import scenarios_dir
 from airship_cli.simulation import is_simulation_file, load_simulation, simulation_from_text
+from tests.fuzzing import yaml_values
 
 SHIPPED = ("level_to_turn.yaml", "ascend.yaml", "descend.yaml")
 BASE = (scenarios_dir() / "level_to_turn.yaml").read_text()
@@ -91,11 +92,7 @@ def test_a_bad_referenced_scenario_is_reported_at_the_reference(tmp_path):
     assert info.value.key == "initial.trim.scenario" and "as many controls" in info.value.message
 
 
-scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**6, 10**6),
-                    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=12))
-values = st.recursive(scalars, lambda inner: st.one_of(st.lists(inner, max_size=4),
-                                                        st.dictionaries(st.text(max_size=8), inner, max_size=4)),
-                      max_leaves=10)
+values = yaml_values(max_leaves=10)
 DATA = yaml.safe_load(BASE)
 
 
