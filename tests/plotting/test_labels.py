@@ -19,9 +19,17 @@ def test_a_box_on_another_is_lifted_by_its_height_and_the_gap():
     assert stack_offsets([(0, 0, 10, 5), (2, 1, 12, 6)], gap=1.0) == [0.0, 6.0]
 
 
-def test_three_boxes_at_one_place_are_stacked():
-    lifts = stack_offsets([(0, 0, 10, 5)] * 3, gap=1.0)
-    assert sorted(lifts) == [0.0, 6.0, 12.0]
+def test_three_boxes_at_one_place_go_above_and_below():
+    assert stack_offsets([(0, 0, 10, 5)] * 3, gap=1.0) == [0.0, 6.0, -6.0]
+
+
+def test_a_shift_that_would_leave_the_bounds_is_not_taken():
+    # no room above (top at 8): the second box goes below the first
+    assert stack_offsets([(0, 0, 10, 5)] * 2, gap=1.0, bounds=(-20.0, 8.0)) == [0.0, -6.0]
+
+
+def test_a_box_on_an_obstacle_is_lifted_past_it():
+    assert stack_offsets([(0, 0, 10, 5)], gap=1.0, obstacles=[(2, 2, 6, 4)]) == [6.0]
 
 
 def test_a_lifted_box_also_clears_a_box_above_it():
@@ -53,3 +61,22 @@ def test_labels_of_coincident_points_do_not_overlap_in_the_saved_figure(tmp_path
         assert abs(a.y0 - b.y0) == pytest.approx(a.height + 1.0, abs=1.0)
         checked += 1
     assert checked == 8          # every state panel shows both labels
+
+
+def test_a_label_at_the_top_of_its_axes_goes_below_its_marker(tmp_path):
+    branch = syn.airship_branch()
+    last = dataclasses.replace(branch.special_points[2], kind="SAT", name="V_max", index=len(branch.parameter) - 1,
+                               parameter=float(branch.parameter[-1]), states=branch.states[-1],
+                               controls=branch.controls[-1], outputs=branch.outputs[-1])
+    branch = dataclasses.replace(branch, special_points=(last,))    # the largest V: the top of the V panel
+    fig = default_figures(syn.continuation([branch]))["states"]
+    save_figure(fig, tmp_path / "f.png")
+    renderer = fig.canvas.get_renderer()
+    n = 0
+    for ax in fig.axes:
+        top = ax.get_window_extent(renderer).y1
+        for t in ax.texts:
+            if t.get_gid() == LABEL_GID:
+                assert t.get_window_extent(renderer).y1 <= top + 0.5
+                n += 1
+    assert n > 0
