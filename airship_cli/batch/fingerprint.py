@@ -28,9 +28,13 @@ def fingerprint(text: str, blobs: list[bytes]) -> str:
 
 
 def continuation_inputs(scenario) -> list[bytes]:
-    """The vehicle file text a continuation scenario runs with."""
+    """What a continuation scenario runs with besides its text: the vehicle (as built, overrides
+    included) and every file its system was built from (the vehicle file, a generic model's .py)."""
     vehicle = getattr(scenario.system, "vehicle", None)
-    return [(getattr(vehicle, "source_text", "") or "").encode()]
+    blobs = [(getattr(vehicle, "source_text", "") or "").encode()]
+    for path in getattr(scenario.system, "input_files", ()):
+        blobs.append(Path(path).read_bytes())       # contents, not paths: a moved project stays cached
+    return blobs
 
 
 def branch_sources(obj: Any) -> Iterator[Any]:
@@ -60,7 +64,7 @@ def simulation_inputs(sim) -> list[bytes]:
         if (src.kind, src.path) in seen:
             continue
         seen.add((src.kind, src.path))
-        blobs.append(f"{src.kind}:{src.path}".encode())
+        blobs.append(src.kind.encode() + b":" + src.branch.encode())
         blobs.append(Path(src.path).read_bytes())
         if src.kind == "scenario":
             blobs.extend(continuation_inputs(load_scenario(src.path)))

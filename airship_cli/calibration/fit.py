@@ -2,12 +2,12 @@
 
 The unknowns are dotted vehicle keys with bounds; every residual is (model − measured)/σ, so the
 cost is ½χ². Parameter uncertainties come from the Jacobian at the optimum, cov = s²(JᵀJ)⁻¹ with
-s² = χ²/(m − n) when there are more residuals than unknowns and no priors (and s² = 1 otherwise, i.e.
-the σ are taken as absolute, as in a posterior covariance). Directions the targets do not determine
-show up as very large uncertainties.
+s² = χ²/(m − n) when there are more residuals than unknowns (and s² = 1 otherwise, i.e. the σ are
+taken as absolute). Directions the targets do not determine show up as very large uncertainties.
 A key with a Gaussian prior ({value, sigma} in the targets file) adds the residual (x − value)/sigma
 (target "prior"): the fit becomes a maximum a posteriori estimate, and the prior bounds the
-uncertainty of a key the targets alone leave undetermined.
+uncertainty of a key the targets alone leave undetermined. The s² scaling applies to the target rows
+only; the prior rows stay absolute, so a very wide prior changes neither the fit nor its σ.
 """
 
 from __future__ import annotations
@@ -83,7 +83,11 @@ def prior_rows(vehicle, priors: dict[str, tuple[float, float]]) -> list[Row]:
     """One residual (x − value)/sigma per key with a prior (target "prior")."""
     rows = []
     for key, (value, sigma) in priors.items():
-        x = float(vehicle.value(key))
+        x = vehicle.value(key)
+        if not isinstance(x, int | float) or isinstance(x, bool):
+            raise CalibrationError(f"'{key}' has a prior but is not a numeric key of the vehicle file",
+                                   key=f"fit.{key}.prior")
+        x = float(x)
         rows.append(Row("prior", key, value, x, sigma, (x - value) / sigma))
     return rows
 
@@ -155,8 +159,27 @@ def resolve_bounds(vehicle, targets: Targets, keys: list[str] | None = None) -> 
                                    "there first)", source=targets.source, key=f"fit.{key}")
         if not lo < hi:
             raise CalibrationError("min must be below max", source=targets.source, key=f"fit.{key}")
+        prior = targets.priors.get(key)
+        if prior is not None and not lo <= prior[0] <= hi:
+            raise CalibrationError(f"the prior value {prior[0]:g} lies outside the bounds [{lo:g}, {hi:g}]",
+                                   source=targets.source, key=f"fit.{key}.prior.value")
         out[key] = (float(lo), float(hi))
     return out
+
+
+def _covariance(j_targets: np.ndarray, j_priors: np.ndarray, r_targets: np.ndarray,
+                free: np.ndarray) -> np.ndarray:
+    """cov = (J_tᵀJ_t / s² + J_pᵀJ_p)⁻¹ over the free keys (nan elsewhere): the target rows scaled by
+    s² = χ²_t/(m_t − n) when they outnumber the keys (else 1), the prior rows absolute."""
+    m_t, n = j_targets.shape
+    cov = np.full((n, n), np.nan)
+    if not free.any():
+        return cov
+    s2 = float(np.sum(r_targets**2)) / (m_t - n) if m_t > n else 1.0
+    jt, jp = j_targets[:, free], j_priors[:, free]
+    info = jt.T @ jt / max(s2, 1e-300) + jp.T @ jp
+    cov[np.ix_(free, free)] = np.linalg.pinv(info, rcond=1e-12)
+    return cov
 
 
 def calibrate(vehicle, targets: Targets, keys: list[str] | None = None, max_evaluations: int = 400,
@@ -197,15 +220,9 @@ def calibrate(vehicle, targets: Targets, keys: list[str] | None = None, max_eval
     fitted = vehicle_at(sol.x)
     after = evaluate(fitted, targets, solver)
     jac = np.asarray(sol.jac, dtype=float)
-    m, n = jac.shape
-    s2 = after.chi2 / (m - n) if m > n and not targets.priors else 1.0   # priors: σ are absolute
+    n_prior = len(targets.priors)           # the prior rows come first (see evaluate)
     at_bound = (sol.x <= lo + 1e-6 * width) | (sol.x >= hi - 1e-6 * width)
-    free = ~at_bound
-    cov = np.full((n, n), np.nan)
-    if free.any():
-        jf = jac[:, free]
-        cov_f = s2 * np.linalg.pinv(jf.T @ jf, rcond=1e-12)
-        cov[np.ix_(free, free)] = cov_f
+    cov = _covariance(jac[n_prior:], jac[:n_prior], after.vector[n_prior:], ~at_bound)
     sig = np.sqrt(np.abs(np.diag(cov)))
     with np.errstate(invalid="ignore", divide="ignore"):
         corr = cov / np.outer(sig, sig)

@@ -8,8 +8,12 @@ from airship_cli.errors import InputError
 
 
 def _format(value: float) -> str:
+    """Six significant digits that YAML reads back as a float (1e+06 would be a string: 1.0e+06)."""
     text = f"{value:.6g}"
-    return text if any(c in text for c in ".e") else text + ".0"
+    mantissa, e, exponent = text.partition("e")
+    if "." not in mantissa and mantissa.lstrip("-").isdigit():
+        mantissa += ".0"
+    return mantissa + e + exponent
 
 
 def fitted_vehicle_text(vehicle, values: dict[str, float], sigmas: dict[str, float] | None = None,
@@ -28,7 +32,7 @@ def fitted_vehicle_text(vehicle, values: dict[str, float], sigmas: dict[str, flo
         number = doc.lines.get(path)
         leaf = re.escape(path[-1])
         pattern = re.compile(rf"^(?P<head>\s*{leaf}[ \t]*:[ \t]*)(?P<value>[^#\s{{}}\[\],][^#\r\n]*?)(?P<gap>[ \t]*)"
-                             rf"(?P<comment>#.*)?(?P<end>\r?\n?)$")
+                             rf"(?P<comment>#[^\r\n]*)?(?P<end>\r?\n?)$")
         found = pattern.match(lines[number - 1]) if number is not None else None
         if found is None:
             raise InputError("cannot rewrite this key: write it on its own line (block style) in the "

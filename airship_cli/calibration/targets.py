@@ -214,7 +214,8 @@ def targets_from_document(doc: YamlDocument, base: Path) -> Targets:
         if bound.prior is not None:
             lo, hi = bound.min, bound.max
             if (lo is not None and bound.prior.value < lo) or (hi is not None and bound.prior.value > hi):
-                raise _fail(doc, ("fit", key, "prior", "value"), "the prior value lies outside [min, max]")
+                raise _fail(doc, ("fit", key, "prior", "value"),
+                            f"the prior value {bound.prior.value:g} lies outside [{lo}, {hi}]")
             priors[key] = (bound.prior.value, bound.prior.sigma)
     vehicle = spec.vehicle
     if vehicle is not None and (vehicle.endswith((".yaml", ".yml")) or "/" in vehicle):

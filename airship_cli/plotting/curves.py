@@ -69,8 +69,9 @@ def draw_points(ax, source: Source, x: Quantity, y: Quantity) -> set[str]:
         ax.plot([px], [py], linestyle="none", marker=marker, markersize=7, markerfacecolor=color,
                 markeredgecolor="black", markeredgewidth=0.6, zorder=5,
                 label=f"_point {point.kind} {point.name}")
-        ax.annotate(point_text(point), (px, py), xytext=(4, 4), textcoords="offset points", fontsize=7,
-                    zorder=6, gid=LABEL_GID)
+        label = ax.annotate(point_text(point), (px, py), xytext=(4, 4), textcoords="offset points",
+                            fontsize=7, zorder=6, gid=LABEL_GID)
+        label.set_in_layout(False)      # placed after the layout (labels.separate_labels): keep it fixed
         drawn.add(point.kind)
     return drawn
 

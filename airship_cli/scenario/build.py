@@ -144,6 +144,17 @@ def _limits(spec: ScenarioSpec, known: dict[str, str], check: _Checker,
 # generic ODE models
 
 
+def _source_files(function) -> tuple[str, ...]:
+    """The Python file that defines ``function`` (none for a builtin or a function without a file)."""
+    import inspect
+
+    try:
+        path = inspect.getsourcefile(function)
+    except TypeError:
+        return ()
+    return (path,) if path and Path(path).is_file() else ()
+
+
 def _generic_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, base: Path) -> Scenario:
     model = spec.model
     try:
@@ -173,7 +184,8 @@ def _generic_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, ba
                                  f"unknown state '{key}'; expected one of: {', '.join(model.states)}")
             start_states[key] = value
     system = GenericSystem(function=function, function_ref=model.function, state_names=tuple(model.states),
-                           parameters=dict(model.parameters), batched=model.batched)
+                           parameters=dict(model.parameters), batched=model.batched,
+                           input_files=_source_files(function))
     return _check_stop_at(Scenario(system=system, limits=_limits(spec, states, check),
                                    start_states=start_states, **_common(spec, doc, parameter, check)), check)
 
@@ -194,7 +206,9 @@ def _resolve_vehicle(spec: ScenarioSpec, check: _Checker, base: Path):
             raise check.fail(("vehicle",), f"vehicle file not found: {path}")
         target = str(path)
     elif ref in shipped_vehicles():
-        target = ref
+        from airship_cli.resources import vehicles_dir
+
+        target = str(vehicles_dir() / f"{ref}.yaml")
     else:
         raise check.fail(("vehicle",), f"unknown vehicle '{ref}'; expected a path to a vehicle file or "
                          f"one of: {', '.join(shipped_vehicles())}")
@@ -206,7 +220,7 @@ def _resolve_vehicle(spec: ScenarioSpec, check: _Checker, base: Path):
         except VehicleError as exc:
             key = ("condition", "vehicle", exc.key) if exc.key in overrides else ("condition", "vehicle")
             raise check.fail(key, exc.message) from None
-    return vehicle
+    return vehicle, target
 
 
 def _airship_parameter(spec: ScenarioSpec, names: AirshipNames, check: _Checker) -> Parameter:
@@ -319,7 +333,7 @@ def _airship_start(spec: ScenarioSpec, names: AirshipNames, free: tuple[str, ...
 
 def _airship_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, base: Path) -> Scenario:
     try:
-        vehicle = _resolve_vehicle(spec, check, base)
+        vehicle, vehicle_file = _resolve_vehicle(spec, check, base)
     except ScenarioError:
         raise
     except InputError as exc:  # the vehicle file itself is invalid: report it as it is
@@ -334,7 +348,7 @@ def _airship_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, ba
     start_states, start_controls = _airship_start(spec, names, free, check)
     defaults, default_units = names.default_limits(vehicle)
     limits = _limits(spec, {**names.states, **names.controls, **names.outputs}, check, defaults, default_units)
-    system = AirshipSystem(vehicle=vehicle, fixed_controls=fixed, density=density)
+    system = AirshipSystem(vehicle=vehicle, fixed_controls=fixed, density=density, input_files=(vehicle_file,))
     return _check_stop_at(Scenario(system=system, constraints=constraints, free=free, limits=limits,
                                    start_states=start_states, start_controls=start_controls,
                                    **_common(spec, doc, parameter, check)), check)

@@ -83,6 +83,7 @@ class AirshipSystem:
     vehicle: Any  # airship_cli.model.Vehicle
     fixed_controls: dict[str, float]
     density: float | None
+    input_files: tuple[str, ...] = ()   # files the system was built from (the vehicle file)
 
 
 @dataclass(frozen=True)
@@ -94,6 +95,7 @@ class GenericSystem:
     state_names: tuple[str, ...]
     parameters: dict[str, float]
     batched: bool
+    input_files: tuple[str, ...] = ()   # the Python file of the function, when it has one
 
 
 @dataclass(frozen=True)

@@ -79,8 +79,21 @@ def source_of(ref: BranchSource, where: Where) -> _Source:
     return _Source(build_problem(scenario), branch)
 
 
+def _input_texts(scenario) -> tuple[bytes | None, ...]:
+    from pathlib import Path
+
+    out = []
+    for path in getattr(scenario.system, "input_files", ()):
+        try:
+            out.append(Path(path).read_bytes())
+        except OSError:
+            out.append(None)
+    return tuple(out)
+
+
 def cached_scenario(path):
-    """``load_scenario`` once per file text in this process (building a vehicle is not free)."""
+    """``load_scenario`` once per file text in this process (building a vehicle is not free); an
+    entry is reused only while the files the scenario was built from (its vehicle file) are unchanged."""
     from pathlib import Path
 
     from airship_cli.scenario import load_scenario
@@ -90,9 +103,12 @@ def cached_scenario(path):
     except OSError:
         return load_scenario(path)        # raises the loader's own error
     key = ("file", str(path), text)
-    if key not in _CACHE:
-        _CACHE[key] = load_scenario(path)
-    return _CACHE[key]
+    hit = _CACHE.get(key)
+    if hit is not None and _input_texts(hit[0]) == hit[1]:
+        return hit[0]
+    scenario = load_scenario(path)
+    _CACHE[key] = (scenario, _input_texts(scenario))
+    return scenario
 
 
 def _scenario_and_branch(ref: BranchSource, where: Where):

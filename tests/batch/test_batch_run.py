@@ -191,3 +191,22 @@ def test_the_fingerprint_of_a_simulation_covers_the_scenarios_and_vehicle_it_fli
     second = fp()
     vehicle.write_text(re.sub(r"pendulum_arm_m: [0-9.]+", "pendulum_arm_m: 10.0", vehicle.read_text()))
     assert len({first, second, fp()}) == 3
+
+
+def test_editing_the_python_file_of_a_generic_model_changes_the_fingerprint(tmp_path):
+    sweep = write_sweep(tmp_path, "model.parameters.sigma: [10]")
+    first = plan_batch([sweep]).tasks[0].inputs
+    (tmp_path / "boom.py").write_text((tmp_path / "boom.py").read_text() + "\n# edited\n")
+    assert first and plan_batch([sweep]).tasks[0].inputs != first
+
+
+def test_a_process_reuses_a_loaded_scenario_only_while_its_vehicle_file_is_unchanged(tmp_path):
+    # long-lived workers keep referenced scenarios in memory: a vehicle edit must reach the next flight
+    from airship_cli.simulation.trims import cached_scenario
+
+    scenario, vehicle = _level_turn_with_own_vehicle(tmp_path)
+    first = cached_scenario(scenario)
+    assert cached_scenario(scenario) is first
+    vehicle.write_text(re.sub(r"pendulum_arm_m: [0-9.]+", "pendulum_arm_m: 10.0", vehicle.read_text()))
+    again = cached_scenario(scenario)
+    assert again is not first and again.system.vehicle.value("mass.pendulum_arm_m") == 10.0

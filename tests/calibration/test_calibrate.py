@@ -188,3 +188,63 @@ def test_the_shipped_vehicle_is_the_optimum_of_its_calibration_file():
     for k in result.keys:
         assert abs(k.after - k.before) <= 1e-3 * (k.upper - k.lower), k.key
     assert result.after.chi2 == pytest.approx(result.before.chi2, rel=1e-3)
+
+
+def test_the_covariance_scales_the_target_rows_only():
+    import numpy as np
+
+    from airship_cli.calibration.fit import _covariance
+
+    rng = np.random.default_rng(1)
+    jt, r = rng.normal(size=(6, 2)), rng.normal(size=6)
+    free = np.array([True, True])
+    s2 = float(r @ r) / (6 - 2)
+    plain = _covariance(jt, np.zeros((0, 2)), r, free)
+    np.testing.assert_allclose(plain, s2 * np.linalg.inv(jt.T @ jt), rtol=1e-10)
+    wide = _covariance(jt, np.array([[1e-8, 0.0]]), r, free)       # a prior of σ = 1e8 on key 0
+    np.testing.assert_allclose(wide, plain, rtol=1e-6)
+    tight = _covariance(jt, np.array([[1e4, 0.0]]), r, free)       # a prior of σ = 1e-4 on key 0
+    assert np.sqrt(tight[0, 0]) == pytest.approx(1e-4, rel=1e-3)
+
+
+def test_check_with_a_prior_on_a_key_the_vehicle_lacks_is_exit_2(tmp_path):
+    doc = yaml.safe_load(_targets({"cruise": {"V_mps": {"value": 14.7, "sigma": 0.1}},
+                                   "climb": {"V_mps": {"value": 16.6, "sigma": 0.1}}}))
+    doc["fit"] = {"aerodynamics.no_such_key": {"min": 0.0, "max": 1.0, "prior": {"value": 0.5, "sigma": 0.1}}}
+    path = tmp_path / "t.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    code, out = run_cli(["calibrate", str(path), "--vehicle", "stratospheric_gertler", "--check"])
+    assert code == 2 and "aerodynamics.no_such_key" in out and "Traceback" not in out
+
+
+def test_a_prior_outside_the_vehicles_own_bounds_is_invalid_input():
+    from airship_cli.calibration.fit import resolve_bounds
+
+    doc = yaml.safe_load(_targets({"cruise": {"V_mps": {"value": 14.7, "sigma": 0.1}},
+                                   "climb": {"V_mps": {"value": 16.6, "sigma": 0.1}}}))
+    doc["fit"] = {"mass.pendulum_arm_m": {"prior": {"value": 40.0, "sigma": 1.0}}}   # vehicle: [1.57, 18]
+    targets = targets_from_text(yaml.safe_dump(doc), "t.yaml", REPO_DIR)
+    with pytest.raises(InputError) as err:
+        resolve_bounds(load_vehicle("stratospheric_gertler"), targets)
+    assert err.value.key == "fit.mass.pendulum_arm_m.prior.value" and "18" in err.value.message
+
+
+@pytest.mark.parametrize("value, written", [(1e6, "1.0e+06"), (2.0, "2.0"), (0.000123456789, "0.000123457"),
+                                            (-3e-7, "-3.0e-07"), (72281.1, "72281.1")])
+def test_fitted_values_are_written_so_that_yaml_reads_a_float(value, written):
+    from airship_cli.calibration.output import _format
+
+    assert _format(value) == written and yaml.safe_load(f"k: {written}")["k"] == pytest.approx(value, rel=5e-6)
+
+
+def test_a_crlf_line_with_a_comment_keeps_its_line_ending():
+    text = "name: t\r\nmass:\r\n  mass_kg: 1.0  # note\r\n  gravity_mps2: 9.81\r\n"
+
+    class Doc:
+        lines = {("mass", "mass_kg"): 3}
+
+    class Fake:
+        _doc, source, source_text = Doc(), "t.yaml", text
+
+    out = fitted_vehicle_text(Fake(), {"mass.mass_kg": 2.5}, None, label="t")
+    assert out.split("\r\n")[2] == "  mass_kg: 2.5  # FITTED (t); note" and out.count("\r\n") == 4

@@ -80,3 +80,20 @@ def test_a_label_at_the_top_of_its_axes_goes_below_its_marker(tmp_path):
                 assert t.get_window_extent(renderer).y1 <= top + 0.5
                 n += 1
     assert n > 0
+
+
+def test_placing_the_labels_does_not_change_the_layout_and_a_second_save_moves_nothing(tmp_path):
+    from airship_cli.plotting.labels import separate_labels
+
+    branch = syn.airship_branch()
+    lp = branch.special_points[0]
+    branch = dataclasses.replace(branch, special_points=(lp, dataclasses.replace(lp, kind="H", name="H")))
+    fig = default_figures(syn.continuation([branch]))["states"]
+    save_figure(fig, tmp_path / "a.png")
+    frames = [tuple(ax.get_position().bounds) for ax in fig.axes]
+    offsets = [t.xyann for ax in fig.axes for t in ax.texts if t.get_gid() == LABEL_GID]
+    save_figure(fig, tmp_path / "b.png")
+    for ax, frame in zip(fig.axes, frames, strict=True):
+        assert tuple(ax.get_position().bounds) == pytest.approx(frame, abs=1e-12)
+    assert [t.xyann for ax in fig.axes for t in ax.texts if t.get_gid() == LABEL_GID] == offsets
+    assert separate_labels(fig) == 0
