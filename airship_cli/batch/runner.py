@@ -102,7 +102,7 @@ def _store(task: Task, outcome: Outcome, out_dir: Path) -> tuple[Outcome, Any]:
             tmp.write_bytes(outcome.payload)
             if task.inputs:
                 store_fingerprint(tmp, task.inputs)
-    except (AirshipError, OSError) as exc:
+    except (AirshipError, OSError, RuntimeError, ValueError) as exc:   # h5py raises OSError mostly
         return replace(outcome.stored(), status=FAILED, error=f"cannot write the result: {exc}",
                        error_type=type(exc).__name__), None
     return outcome.stored(), outcome.digest
