@@ -78,16 +78,11 @@ def _target(name: str, scenario: str, at: dict, vehicle):
 def _branch(scenario: str, vehicle, cache: dict):
     if scenario in cache:
         return cache[scenario]
-    from dataclasses import replace
-
     from airship_cli.maneuver import run_continuation
-    from airship_cli.scenario import load_scenario
+    from airship_cli.scenario import scenario_from_text
 
-    sc = load_scenario(scenarios_dir() / f"{scenario}.yaml")
-    if vehicle is not None:
-        overrides = (yaml.safe_load(sc.text).get("condition") or {}).get("vehicle") or {}
-        v = vehicle.with_values(overrides) if overrides else vehicle
-        sc = replace(sc, system=replace(sc.system, vehicle=v))
+    path = scenarios_dir() / f"{scenario}.yaml"
+    sc = scenario_from_text(path.read_text(encoding="utf-8"), str(path), path.parent, vehicle=vehicle)
     cache[scenario] = run_continuation(sc).branches["main"]
     cache[scenario + ":scenario"] = sc
     return cache[scenario]
@@ -259,8 +254,6 @@ def _authority(vehicle) -> tuple[float, float]:
 
 
 def _largest_on_stable_segment(vehicle, surface: str, state: str) -> float:
-    from dataclasses import replace
-
     from airship_cli.maneuver import run_continuation
     from airship_cli.scenario import scenario_from_text
 
@@ -273,8 +266,8 @@ def _largest_on_stable_segment(vehicle, surface: str, state: str) -> float:
         "continuation": {"parameter": f"{surface}_deg", "start": 0.0, "range": [-30.0, 30.0],
                          "direction": "both", "step": {"initial": 0.01, "min": 1.0e-7, "max": 0.05},
                          "max_points": 800}}, sort_keys=False)
-    sc = scenario_from_text(text, f"{surface}_authority", REPO_DIR)
-    branch = run_continuation(replace(sc, system=replace(sc.system, vehicle=vehicle))).branches["main"]
+    sc = scenario_from_text(text, f"{surface}_authority", REPO_DIR, vehicle=vehicle)
+    branch = run_continuation(sc).branches["main"]
     deflection, values = np.abs(branch.parameter), np.abs(_column(branch, state))
     stable = np.asarray(branch.stable, bool)
     i = int(np.argmin(deflection + 10.0 * values))          # the trim at zero deflection

@@ -57,12 +57,16 @@ def load_scenario(path: str | Path) -> Scenario:
     return scenario_from_document(doc)
 
 
-def scenario_from_text(text: str, source: str = "<scenario>", base_dir: Path | None = None) -> Scenario:
-    """Validate scenario YAML text (``base_dir`` resolves relative paths inside it)."""
-    return scenario_from_document(parse_yaml(text, source, ScenarioError), base_dir)
+def scenario_from_text(text: str, source: str = "<scenario>", base_dir: Path | None = None,
+                       vehicle=None) -> Scenario:
+    """Validate scenario YAML text (``base_dir`` resolves relative paths inside it).
+
+    ``vehicle`` (a :class:`~airship_cli.model.Vehicle`) replaces the file's ``vehicle`` for an airship
+    scenario: its ``condition.vehicle`` overrides and its default limits then come from that vehicle."""
+    return scenario_from_document(parse_yaml(text, source, ScenarioError), base_dir, vehicle)
 
 
-def scenario_from_document(doc: YamlDocument, base_dir: Path | None = None) -> Scenario:
+def scenario_from_document(doc: YamlDocument, base_dir: Path | None = None, vehicle=None) -> Scenario:
     spec = validate_document(ScenarioSpec, doc, ScenarioError)
     base = base_dir if base_dir is not None else Path(doc.source).resolve().parent
     check = _Checker(doc)
@@ -70,7 +74,7 @@ def scenario_from_document(doc: YamlDocument, base_dir: Path | None = None) -> S
         if spec.vehicle is not None:
             raise check.fail(("vehicle",), "give either 'vehicle' (the airship) or 'model' (a generic ODE), not both")
         return _generic_scenario(spec, doc, check, base)
-    return _airship_scenario(spec, doc, check, base)
+    return _airship_scenario(spec, doc, check, base, vehicle)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -194,7 +198,10 @@ def _generic_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, ba
 # the airship
 
 
-def _resolve_vehicle(spec: ScenarioSpec, check: _Checker, base: Path):
+def _resolve_vehicle(spec: ScenarioSpec, check: _Checker, base: Path, given=None):
+    if given is not None:
+        source = str(getattr(given, "source", ""))
+        return _with_overrides(given, spec, check), source if Path(source).is_file() else None
     from airship_cli.model import load_vehicle
     from airship_cli.resources import shipped_vehicles
 
@@ -212,7 +219,10 @@ def _resolve_vehicle(spec: ScenarioSpec, check: _Checker, base: Path):
     else:
         raise check.fail(("vehicle",), f"unknown vehicle '{ref}'; expected a path to a vehicle file or "
                          f"one of: {', '.join(shipped_vehicles())}")
-    vehicle = load_vehicle(target)
+    return _with_overrides(load_vehicle(target), spec, check), target
+
+
+def _with_overrides(vehicle, spec: ScenarioSpec, check: _Checker):
     overrides = spec.condition.vehicle
     if overrides:
         try:
@@ -220,7 +230,7 @@ def _resolve_vehicle(spec: ScenarioSpec, check: _Checker, base: Path):
         except VehicleError as exc:
             key = ("condition", "vehicle", exc.key) if exc.key in overrides else ("condition", "vehicle")
             raise check.fail(key, exc.message) from None
-    return vehicle, target
+    return vehicle
 
 
 def _airship_parameter(spec: ScenarioSpec, names: AirshipNames, check: _Checker) -> Parameter:
@@ -331,9 +341,10 @@ def _airship_start(spec: ScenarioSpec, names: AirshipNames, free: tuple[str, ...
     return states, controls
 
 
-def _airship_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, base: Path) -> Scenario:
+def _airship_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, base: Path,
+                      given_vehicle=None) -> Scenario:
     try:
-        vehicle, vehicle_file = _resolve_vehicle(spec, check, base)
+        vehicle, vehicle_file = _resolve_vehicle(spec, check, base, given_vehicle)
     except ScenarioError:
         raise
     except InputError as exc:  # the vehicle file itself is invalid: report it as it is
@@ -348,7 +359,8 @@ def _airship_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, ba
     start_states, start_controls = _airship_start(spec, names, free, check)
     defaults, default_units = names.default_limits(vehicle)
     limits = _limits(spec, {**names.states, **names.controls, **names.outputs}, check, defaults, default_units)
-    system = AirshipSystem(vehicle=vehicle, fixed_controls=fixed, density=density, input_files=(vehicle_file,))
+    system = AirshipSystem(vehicle=vehicle, fixed_controls=fixed, density=density,
+                           input_files=(vehicle_file,) if vehicle_file else ())
     return _check_stop_at(Scenario(system=system, constraints=constraints, free=free, limits=limits,
                                    start_states=start_states, start_controls=start_controls,
                                    **_common(spec, doc, parameter, check)), check)

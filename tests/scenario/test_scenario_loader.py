@@ -130,3 +130,15 @@ def test_generic_model_function_must_import():
     text = (scenarios_dir() / "examples" / "lorenz.yaml").read_text().replace("models:lorenz", "models:nothing")
     err = error_of(text)
     assert err.key == "model.function" and "no callable" in err.message
+
+
+def test_a_given_vehicle_replaces_the_files_and_sets_the_default_limits():
+    from airship_cli.model import load_vehicle
+
+    text = (scenarios_dir() / "level_turn.yaml").read_text()
+    slow = load_vehicle("stratospheric_gertler").with_values({"limits.airspeed_max_mps": 20.0})
+    sc = scenario_from_text(text, "t.yaml", scenarios_dir(), vehicle=slow)
+    v_max = [lim for lim in sc.limits if lim.quantity.name == "V"]
+    assert v_max and v_max[0].upper == pytest.approx(20.0)
+    assert sc.system.vehicle.value("propulsion.max_thrust_N") == 6000.0     # the file's overrides applied
+    assert sc.system.vehicle.value("limits.airspeed_max_mps") == 20.0
