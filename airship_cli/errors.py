@@ -71,3 +71,13 @@ class ConvergenceError(RunError):
 
 class OutputExistsError(InputError):
     """The output file exists and overwriting was not asked for."""
+
+
+def exception_where(exc: BaseException) -> str:
+    """``Type: message (at file:line)`` of the innermost frame: an unexpected error, told without a traceback."""
+    import traceback
+    from pathlib import Path
+
+    frames = traceback.extract_tb(exc.__traceback__)
+    at = f" (at {Path(frames[-1].filename).name}:{frames[-1].lineno})" if frames else ""
+    return f"{type(exc).__name__}: {exc}{at}"

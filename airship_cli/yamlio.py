@@ -38,7 +38,34 @@ class YamlDocument:
 
 
 class _LineLoader(yaml.SafeLoader):
-    """SafeLoader that records the line of every mapping key and sequence item."""
+    """SafeLoader that refuses aliases (``*name``, ``<<: *name``): no input file needs them, and they
+    allow self-references and exponential "alias bombs"."""
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise yaml.composer.ComposerError(None, None, f"aliases (*{event.anchor}) are not supported; "
+                                              "write the value out", event.start_mark)
+        return super().compose_node(parent, index)
+
+
+def _duplicate_key(node: yaml.Node) -> tuple[str, int, int] | None:
+    """(key, first line, repeated line) of the first mapping key written twice in the document."""
+    stack = [node]
+    while stack:
+        current = stack.pop()
+        if isinstance(current, yaml.MappingNode):
+            seen: dict[str, int] = {}
+            for key_node, value_node in current.value:
+                key = str(key_node.value)
+                line = key_node.start_mark.line + 1
+                if key in seen:
+                    return key, seen[key], line
+                seen[key] = line
+                stack.append(value_node)
+        elif isinstance(current, yaml.SequenceNode):
+            stack.extend(current.value)
+    return None
 
 
 def _record(node: yaml.Node, path: KeyPath, lines: dict[KeyPath, int]) -> None:
@@ -62,6 +89,11 @@ def parse_yaml(text: str, source: str, error_cls: type[InputError] = InputError)
         loader = _LineLoader(text)
         try:
             node = loader.get_single_node()
+            twice = _duplicate_key(node) if node is not None else None
+            if twice is not None:
+                key, first, again = twice
+                raise error_cls(f"key '{key}' is given twice (first on line {first}); give it once",
+                                source=source, line=again)
             data = loader.construct_document(node) if node is not None else None
         finally:
             loader.dispose()
@@ -103,19 +135,18 @@ def dotted(path: KeyPath) -> str:
 
 def input_error_from_validation(exc: Any, doc: YamlDocument,
                                 error_cls: type[InputError] = InputError,
-                                prefix: KeyPath = ()) -> InputError:
-    """Turn a pydantic ``ValidationError`` into an ``error_cls`` for its first error."""
+                                prefix: KeyPath = (), model: Any = None) -> InputError:
+    """Turn a pydantic ``ValidationError`` into an ``error_cls`` for its first error (``model``,
+    the pydantic model validated, lets an unknown key list the keys allowed there)."""
     first = exc.errors(include_url=False)[0]
-    loc = tuple(part for part in first.get("loc", ()) if not _is_union_tag(part))
-    path = (*prefix, *loc)
+    path = _key_path(prefix, first.get("loc", ()), doc)
     kind = first.get("type", "")
     message = first.get("msg", "invalid value")
     if kind == "extra_forbidden":
         message = "unknown key"
-        if len(path) > 0:
-            allowed = _allowed_keys(exc, first)
-            if allowed:
-                message += f"; expected one of: {', '.join(allowed)}"
+        allowed = _allowed_keys(model, tuple(first.get("loc", ()))[:-1]) if model is not None else []
+        if allowed:
+            message += f"; expected one of: {', '.join(allowed)}"
     elif kind == "missing":
         message = "required key is missing"
     elif "input" in first and kind not in ("value_error", "assertion_error"):
@@ -124,14 +155,57 @@ def input_error_from_validation(exc: Any, doc: YamlDocument,
     return error_cls(message, source=doc.source, key=dotted(path) or None, line=doc.line_of(path))
 
 
-def _is_union_tag(part: Any) -> bool:
-    # pydantic puts the chosen union member or function validator name into loc; drop those
-    return isinstance(part, str) and (part.startswith("function-") or "[" in part)
+_TYPE_TAGS = {"float", "int", "str", "bool", "none", "list", "dict", "tuple", "literal", "union"}
 
 
-def _allowed_keys(exc: Any, first: dict) -> list[str]:
-    model = getattr(exc, "_airship_model_fields", None)
-    return sorted(model) if model else []
+def _key_path(prefix: KeyPath, loc: tuple, doc: YamlDocument) -> KeyPath:
+    """pydantic's error location as the file's key path: without the union members, types and
+    validator names pydantic puts into it (``jones_delaurier``, ``float``, ``function-after[...]``)
+    unless the file has such a key there."""
+    path: KeyPath = tuple(prefix)
+    for i, part in enumerate(loc):
+        absent = isinstance(part, str) and (*path, part) not in doc.lines
+        tag = isinstance(part, str) and (part.startswith("function-") or "[" in part or part.lower() in _TYPE_TAGS)
+        if absent and (tag or i < len(loc) - 1):   # a missing key may only be the last part
+            continue
+        path = (*path, part)
+    return path
+
+
+def _allowed_keys(model: Any, loc: tuple) -> list[str]:
+    """The keys the pydantic ``model`` allows in the mapping at pydantic location ``loc`` ([] when
+    unknown); a union member named in ``loc`` (its tag or class name) selects that member."""
+    candidates = _models_in(model)
+    for part in loc:
+        if isinstance(part, int) or not candidates:
+            continue
+        named = [m for m in candidates if m.__name__ == part or part in _literal_values(m)]
+        if len(candidates) > 1 and named:
+            candidates = named
+            continue
+        fields = [f for m in candidates for name, f in m.model_fields.items() if part in (name, f.alias)]
+        candidates = _models_in(fields[0].annotation) if fields else []
+    if len(candidates) != 1:
+        return []
+    return sorted(f.alias or name for name, f in candidates[0].model_fields.items())
+
+
+def _models_in(annotation: Any) -> list:
+    """The pydantic models inside an annotation (``M``, ``M | None``, ``list[M]``, ``A | B`` …)."""
+    from typing import get_args
+
+    from pydantic import BaseModel
+
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    return [m for arg in get_args(annotation) for m in _models_in(arg)]
+
+
+def _literal_values(model) -> set:
+    from typing import Literal, get_args, get_origin
+
+    return {v for f in model.model_fields.values() if get_origin(f.annotation) is Literal
+            for v in get_args(f.annotation)}
 
 
 def _short(value: Any, limit: int = 60) -> str:
@@ -149,4 +223,4 @@ def validate_document(model: Any, doc: YamlDocument, error_cls: type[InputError]
     try:
         return model.model_validate(doc.data, context=context)
     except ValidationError as exc:
-        raise input_error_from_validation(exc, doc, error_cls) from None
+        raise input_error_from_validation(exc, doc, error_cls, model=model) from None

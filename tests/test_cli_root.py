@@ -73,3 +73,45 @@ def test_console_script_returns_the_commands_exit_code(tmp_path):
                           text=True)
     assert proc.returncode == 2
     assert "not found" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_brackets_in_an_error_message_are_printed_as_written(capsys):
+    import typer
+
+    @report_errors
+    def command():
+        raise InputError("expected [min, max] with min < max; see [/x] and s/[bold]/x.yaml", source="[a].yaml")
+
+    with pytest.raises(typer.Exit) as raised:
+        command()
+    err = capsys.readouterr().err
+    assert raised.value.exit_code == 2
+    assert "[min, max]" in err and "[/x]" in err and "s/[bold]/x.yaml" in err and "[a].yaml" in err
+
+
+def test_an_unexpected_exception_is_an_internal_error_without_traceback(capsys, monkeypatch):
+    import typer
+
+    monkeypatch.delenv("AIRSHIP_DEBUG", raising=False)
+
+    @report_errors
+    def command():
+        raise ZeroDivisionError("division by zero")
+
+    with pytest.raises(typer.Exit) as raised:
+        command()
+    err = capsys.readouterr().err
+    assert raised.value.exit_code == 1
+    assert "internal error: ZeroDivisionError: division by zero (at test_cli_root.py:" in err
+    assert "Traceback" not in err
+
+
+def test_airship_debug_shows_the_traceback_of_an_internal_error(monkeypatch):
+    monkeypatch.setenv("AIRSHIP_DEBUG", "1")
+
+    @report_errors
+    def command():
+        raise ZeroDivisionError("division by zero")
+
+    with pytest.raises(ZeroDivisionError):
+        command()

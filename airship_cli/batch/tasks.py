@@ -13,13 +13,12 @@ import functools
 import socket
 import tempfile
 import time
-import traceback
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from airship_cli.errors import AirshipError, InputError
+from airship_cli.errors import AirshipError, InputError, exception_where
 
 OK, FAILED, CACHED, NOT_RUN = "ok", "failed", "cached", "not run"
 
@@ -107,9 +106,7 @@ def _message(exc: BaseException) -> str:
         return exc.describe()
     if isinstance(exc, AirshipError):
         return str(exc)
-    frames = traceback.extract_tb(exc.__traceback__)
-    where = f" (at {Path(frames[-1].filename).name}:{frames[-1].lineno})" if frames else ""
-    return f"{type(exc).__name__}: {exc}{where}"
+    return exception_where(exc)
 
 
 def _worker_name() -> str:

@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 import functools
+import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 
 from airship_cli import __version__
-from airship_cli.errors import AirshipError, InputError
+from airship_cli.errors import AirshipError, InputError, exception_where
 
 EXIT_OK = 0
 EXIT_RUN_FAILED = 1
@@ -63,14 +65,22 @@ def report_errors(command: Callable[..., Any]) -> Callable[..., Any]:
         try:
             return command(*args, **kwargs)
         except InputError as exc:
-            err_console.print(f"[bold red]error:[/] {exc.describe()}", markup=True)
+            err_console.print(f"[bold red]error:[/] {escape(exc.describe())}", markup=True)
             raise typer.Exit(EXIT_INVALID_INPUT) from None
         except AirshipError as exc:
-            err_console.print(f"[bold red]run failed:[/] {exc}", markup=True)
+            err_console.print(f"[bold red]run failed:[/] {escape(str(exc))}", markup=True)
             raise typer.Exit(exc.exit_code) from None
         except KeyboardInterrupt:
             err_console.print("[bold red]interrupted[/]; no result file was written", markup=True)
             raise typer.Exit(130) from None
+        except (typer.Exit, typer.Abort, SystemExit):
+            raise
+        except Exception as exc:  # a bug: say what and where, without a traceback (AIRSHIP_DEBUG=1 shows it)
+            if os.environ.get("AIRSHIP_DEBUG"):
+                raise
+            err_console.print(f"[bold red]internal error:[/] {escape(exception_where(exc))} "
+                              "(please report it; AIRSHIP_DEBUG=1 prints the traceback)", markup=True)
+            raise typer.Exit(EXIT_RUN_FAILED) from None
 
     return wrapper
 

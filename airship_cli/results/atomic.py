@@ -24,6 +24,10 @@ def check_output(path: str | Path, overwrite: bool) -> Path:
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.exists():
         raise InputError("the output folder does not exist", source=str(parent))
+    if not parent.is_dir():
+        raise InputError("the output folder is not a folder", source=str(parent))
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise InputError("the output folder is not writable", source=str(parent))
     return path
 
 
@@ -40,7 +44,11 @@ def _umask() -> int:
 def atomic_path(path: str | Path, overwrite: bool) -> Iterator[Path]:
     """Yield a temporary path beside ``path``; rename it to ``path`` only on success."""
     path = check_output(path, overwrite)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    except OSError as exc:      # e.g. a folder that became read-only, or a full disk
+        raise InputError(f"cannot write into the output folder: {exc.strerror or exc}",
+                         source=str(path.parent)) from None
     os.close(fd)
     tmp_path = Path(tmp)
     os.chmod(tmp_path, _DEFAULT_MODE & ~_umask())  # mkstemp makes 0600; results are ordinary files

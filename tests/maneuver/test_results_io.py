@@ -78,3 +78,17 @@ def test_result_files_get_the_ordinary_file_mode(tmp_path):
     os.umask(mask)
     path = write_result(synthetic_result(), tmp_path / "r.h5")
     assert path.stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_an_output_under_a_file_or_in_an_unwritable_folder_is_refused_before_the_run(tmp_path, monkeypatch):
+    from airship_cli.errors import InputError
+    from airship_cli.results.atomic import check_output
+
+    (tmp_path / "plain").write_text("x")
+    with pytest.raises(InputError) as err:
+        check_output(tmp_path / "plain" / "out.h5", overwrite=False)
+    assert "not a folder" in err.value.message
+    monkeypatch.setattr("os.access", lambda path, mode: False)        # root may write anywhere: simulate
+    with pytest.raises(InputError) as err:
+        check_output(tmp_path / "out.h5", overwrite=False)
+    assert "not writable" in err.value.message and err.value.source == str(tmp_path)
