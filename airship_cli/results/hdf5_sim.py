@@ -2,9 +2,11 @@
 
 Per run: ``time`` (N, units s), ``states`` (N, 12), ``controls`` (N, m), ``outputs`` (N, k), each with
 ``names`` and ``units`` attributes; ``phases`` group with ``name``, ``kind``, ``t_start``, ``t_end``,
-``end_reason``, ``status``, ``notes`` (one string per phase, "; "-separated) and a ``metrics`` group (one
-column per phase metric, with ``units``); a ``summary`` group of whole-run metrics (scalars with
-``units``); attributes ``status`` and ``message``.
+``end_reason``, ``status``, ``note_text`` (M) with ``note_phase`` (M, the index of each note's phase: one
+string per note, so a note may contain any text), ``notes`` (one string per phase, "; "-joined, for
+readers of older files; files written before ``note_text`` existed are read from it) and a ``metrics``
+group (one column per phase metric, with ``units``); a ``summary`` group of whole-run metrics (scalars
+with ``units``); attributes ``status`` and ``message``.
 """
 
 from __future__ import annotations
@@ -34,14 +36,19 @@ def _write_run(group: h5py.Group, run: SimulationRun) -> None:
     ds = group.create_dataset("time", data=np.asarray(run.time, dtype=float))
     ds.attrs["units"] = "s"
     _named(group, "states", run.states, run.state_names, run.state_units)
-    _named(group, "controls", run.controls.reshape(len(run), -1), run.control_names, run.control_units)
-    _named(group, "outputs", run.outputs.reshape(len(run), -1), run.output_names, run.output_units)
+    _named(group, "controls", run.controls.reshape(len(run), len(run.control_names)), run.control_names,
+           run.control_units)
+    _named(group, "outputs", run.outputs.reshape(len(run), len(run.output_names)), run.output_names,
+           run.output_units)
     phases = group.create_group("phases")
     phases.create_dataset("name", data=_strings(p.name for p in run.phases))
     phases.create_dataset("kind", data=_strings(p.kind for p in run.phases))
     phases.create_dataset("end_reason", data=_strings(p.end_reason for p in run.phases))
     phases.create_dataset("status", data=_strings(p.status for p in run.phases))
     phases.create_dataset("notes", data=_strings("; ".join(p.notes) for p in run.phases))
+    phases.create_dataset("note_text", data=_strings(n for p in run.phases for n in p.notes))
+    phases.create_dataset("note_phase", data=np.array([i for i, p in enumerate(run.phases) for _ in p.notes],
+                                                      dtype=np.int64))
     for key in ("t_start", "t_end"):
         d = phases.create_dataset(key, data=np.array([getattr(p, key) for p in run.phases], dtype=float))
         d.attrs["units"] = "s"
@@ -74,12 +81,12 @@ def _read_run(name: str, group: h5py.Group) -> SimulationRun:
     ph = group["phases"]
     count = ph["name"].shape[0]
     status = _text_list(ph["status"][()]) if "status" in ph else ("ok",) * count
-    notes = _text_list(ph["notes"][()]) if "notes" in ph else ("",) * count
+    notes = _read_notes(ph, count)
     columns = {key: ph["metrics"][key][()] for key in ph["metrics"]} if "metrics" in ph else {}
     phases = tuple(
         PhaseRecord(name=n, kind=k, t_start=float(a), t_end=float(b), end_reason=r, status=s,
                     metrics={key: float(col[i]) for key, col in columns.items()},
-                    notes=tuple(x for x in note.split("; ") if x))
+                    notes=note)
         for i, (n, k, a, b, r, s, note) in enumerate(zip(
             _text_list(ph["name"][()]), _text_list(ph["kind"][()]), ph["t_start"][()], ph["t_end"][()],
             _text_list(ph["end_reason"][()]), status, notes, strict=True)))
@@ -89,6 +96,16 @@ def _read_run(name: str, group: h5py.Group) -> SimulationRun:
                          output_names=onames, output_units=ounits, outputs=outputs, phases=phases,
                          status=_attr_text(group, "status", "ok"), message=_attr_text(group, "message"),
                          metrics=summary)
+
+
+def _read_notes(ph: h5py.Group, count: int) -> list[tuple[str, ...]]:
+    """The notes of each phase: one string per note (``note_text``, ``note_phase``), or split from the
+    "; "-joined ``notes`` of a file written before those existed."""
+    if "note_text" in ph and "note_phase" in ph:
+        texts, owners = _text_list(ph["note_text"][()]), np.asarray(ph["note_phase"][()], dtype=int)
+        return [tuple(t for t, k in zip(texts, owners, strict=True) if k == i) for i in range(count)]
+    joined = _text_list(ph["notes"][()]) if "notes" in ph else ("",) * count
+    return [tuple(x for x in note.split("; ") if x) for note in joined]
 
 
 def read_simulation(path: str | Path) -> SimulationResult:

@@ -91,14 +91,35 @@ def gust_function(dist: Disturbances, speed: float):
     return gust_of
 
 
-def max_step_for(dist: Disturbances, default: float) -> float:
-    """A step bound that resolves every gust and the turbulence grid."""
-    bound = default
-    for g in dist.gusts:
-        bound = min(bound, g.duration_s / 8.0)
-    if dist.turbulence is not None:
-        bound = min(bound, dist.turbulence.step_s)
-    return bound
+def max_step_plan(dist: Disturbances, default: float):
+    """``plan(t0, t1) -> [(t_a, t_b, bound), ...]``: consecutive pieces of [t0, t1] with their step bound.
+
+    The turbulence grid bounds every step; a gust bounds the step to ``duration / 8`` only inside its
+    window, so a gust slows no part of the flight it does not act on."""
+    base = default if dist.turbulence is None else min(default, dist.turbulence.step_s)
+    gusts = dist.gusts
+
+    def plan(t0: float, t1: float) -> list[tuple[float, float, float]]:
+        slack = 1e-9 * max(1.0, abs(t0), abs(t1))
+        cuts = [t0, t1]
+        for g in gusts:
+            cuts += [edge for edge in (g.start_s, g.start_s + g.duration_s) if t0 + slack < edge < t1 - slack]
+        cuts = sorted(cuts)
+        edges = [cuts[0]] + [c for a, c in zip(cuts, cuts[1:], strict=False) if c - a > slack]
+        edges[-1] = t1
+        pieces: list[tuple[float, float, float]] = []
+        for a, b in zip(edges, edges[1:], strict=False):
+            bound = base
+            for g in gusts:
+                if g.start_s < b and a < g.start_s + g.duration_s:
+                    bound = min(bound, g.duration_s / 8.0)
+            if pieces and pieces[-1][2] == bound:
+                pieces[-1] = (pieces[-1][0], b, bound)
+            else:
+                pieces.append((a, b, bound))
+        return pieces or [(t0, t1, base)]
+
+    return plan
 
 
 def gust_samples(dist: Disturbances, speed: float, t: np.ndarray, states: np.ndarray) -> np.ndarray:

@@ -3,9 +3,10 @@
 :func:`airship_cli.model.state_derivative_12` is the reference: vectorised numpy, about 40 µs per
 call on one state. An ODE solver calls the right-hand side one state at a time, tens of thousands
 of times per flight, so this module writes the same equations (Eqs. 4-9, 17-22 and both
-aerodynamic models of :mod:`airship_cli.model.aero`) with Python floats and ``math``, about ten
-times cheaper. :func:`check_against_model` compares the two; the simulator runs it before every
-phase and falls back to the reference model if they disagree (the model may be recalibrated).
+aerodynamic models of :mod:`airship_cli.model.aero`, with the lumped or the per-fin X tail) with Python
+floats and ``math``, about ten times cheaper. :func:`check_against_model` compares the two; the
+simulator runs it before every phase and falls back to the reference model if they disagree (the
+model may be recalibrated).
 
 Disturbances enter through the relative wind (see :mod:`airship_cli.simulation.disturbances`): the
 aerodynamic forces and moments are evaluated at the air-relative body velocity ``(u - u_g, v - v_g,
@@ -52,6 +53,8 @@ def coefficient_function(P: Params):
 
 
 def _jones_delaurier(P: Params):
+    if P.per_fin:
+        return _jones_delaurier_per_fin(P)
     sin, cos = math.sin, math.cos
     cd0, cx2, hf, hm = P.cd0_S, P.cx2_S, P.hull_force_m2, P.hull_moment_m3
     cf, cm, ff, ffy, lf = P.crossflow_force_m2, P.crossflow_moment_m3, P.fin_force_m2, P.fin_force_yaw_m2, P.fin_arm_m
@@ -74,6 +77,48 @@ def _jones_delaurier(P: Params):
         m_pitch = hm * munk_a + cm * cross_a - lf * fin_z + mq * q * inv_v
         n_yaw = -hm * munk_b - cm * cross_b + lf * fin_y + nr * r * inv_v
         l_roll = amom * aileron + lp * p * inv_v + clb * beta
+        cx, cz = x_force * inv_s, -up_force * inv_s
+        return (-(cx * ca + cz * sa), y_force * inv_s, cx * sa - cz * ca,
+                l_roll * inv_sb, m_pitch * inv_sc, n_yaw * inv_sb)
+
+    return coefficients
+
+
+def _jones_delaurier_per_fin(P: Params):
+    """The hull of :func:`_jones_delaurier` with the fin-by-fin X tail (``fins.model: per_fin``,
+    ``model.aero._per_fin``): each of the four fins at its own incidence through ½ sin 2a."""
+    sin, cos = math.sin, math.cos
+    cd0, cx2, hf, hm = P.cd0_S, P.cx2_S, P.hull_force_m2, P.hull_moment_m3
+    cf, cm, lf = P.crossflow_force_m2, P.crossflow_moment_m3, P.fin_arm_m
+    lp, mq, nr, clb = P.hull_lp_m3, P.hull_mq_m3, P.hull_nr_m3, P.clbeta_m3
+    k_fin, cg, sg, rf = P.fin_each_m2, P.fin_cos, P.fin_sin, P.fin_roll_radius_m
+    kz, ky, kr = k_fin * cg, k_fin * sg, k_fin * rf
+    te, tr = P.tau_e * cg, P.tau_r * sg
+    tau_a = P.aileron_moment_m3 / (4.0 * k_fin * rf) if k_fin * rf != 0.0 else 0.0
+    inv_s, inv_sb, inv_sc = 1.0 / P.S, 1.0 / (P.S * P.b), 1.0 / (P.S * P.c)
+
+    def coefficients(V, alpha, beta, p, q, r, elevator, aileron, rudder):
+        sa, ca, sb, cb = sin(alpha), cos(alpha), sin(beta), cos(beta)
+        inv_v = 1.0 / V
+        s2a, s2b = 2.0 * sa * ca, 2.0 * sb * cb
+        munk_a, munk_b = s2a * cos(0.5 * alpha), s2b * cos(0.5 * beta)
+        cross_a, cross_b = sa * abs(sa), sb * abs(sb)
+        pitch = cg * (alpha + q * lf * inv_v) + te * elevator
+        yaw = sg * (beta - r * lf * inv_v) - tr * rudder
+        common = tau_a * aileron - rf * p * inv_v
+        h1 = 0.5 * sin(2.0 * (pitch + yaw + common))        # fin signs (s_e, s_r) = (+, +)
+        h2 = 0.5 * sin(2.0 * (pitch - yaw + common))        # (+, -)
+        h3 = 0.5 * sin(2.0 * (-pitch + yaw + common))       # (-, +)
+        h4 = 0.5 * sin(2.0 * (-pitch - yaw + common))       # (-, -)
+        fin_z = kz * (h1 + h2 - h3 - h4)
+        fin_y = ky * (h1 - h2 + h3 - h4)
+        cacb = ca * cb
+        x_force = -cd0 * cacb * cacb - cx2 * (s2a * sin(0.5 * alpha) + s2b * sin(0.5 * beta))
+        up_force = hf * munk_a + cf * cross_a + fin_z
+        y_force = -(hf * munk_b + cf * cross_b + fin_y)
+        m_pitch = hm * munk_a + cm * cross_a - lf * fin_z + mq * q * inv_v
+        n_yaw = -hm * munk_b - cm * cross_b + lf * fin_y + nr * r * inv_v
+        l_roll = kr * (h1 + h2 + h3 + h4) + lp * p * inv_v + clb * beta
         cx, cz = x_force * inv_s, -up_force * inv_s
         return (-(cx * ca + cz * sa), y_force * inv_s, cx * sa - cz * ca,
                 l_roll * inv_sb, m_pitch * inv_sc, n_yaw * inv_sb)

@@ -1,9 +1,22 @@
-"""One phase = one ``scipy.integrate.solve_ivp`` call, with terminal events for its end conditions.
+"""One phase = one ``scipy.integrate.solve_ivp`` call (one per gust window, see below), with terminal
+events for its end conditions.
 
 Besides the phase's own end conditions, safety events stop a flight that leaves the model's domain
 (airspeed below 0.5 m/s, |α|, |β|, |θ| or |φ| above 80°, altitude outside the standard atmosphere); such a
-phase ends with status ``failed``. A phase that reaches its ``max_duration_s`` before its end
-condition ends ``incomplete``.
+phase ends with status ``failed``, and so does a phase that *starts* outside that domain (it is not
+flown). A phase that reaches its ``max_duration_s`` before its end condition ends ``incomplete``.
+
+An end condition needs a crossing after the phase start: when the flight starts at the end value
+(within :data:`START_TOLERANCE`), or on the wrong side of it for the condition's ``direction``, the
+event is armed only once the quantity has been on the side the crossing starts from, so neither the
+start point nor rounding noise around the value ends the phase.
+
+Output samples lie on the global grid ``k / sample_rate_hz``; each phase emits the grid indices from
+``first_sample`` up to its end (a grid time within rounding of the phase end is kept, at the end time),
+so consecutive phases neither drop nor repeat a sample at their boundary.
+
+With gusts the step bound ``duration / 8`` applies only inside the gust windows: the phase is then
+integrated in pieces split at the window edges, each piece one ``solve_ivp`` call with its own bound.
 """
 
 from __future__ import annotations
@@ -20,6 +33,8 @@ from airship_cli.simulation.spec import EndCondition, Integrator
 MIN_AIRSPEED = 0.5
 MAX_ANGLE = math.radians(80.0)
 ALTITUDE_RANGE = (-900.0, 85_000.0)
+START_TOLERANCE = 1e-9     # |q − value| ≤ this · max(1, |value|) (SI): the flight starts at the end value
+GRID_TOLERANCE = 1e-9      # in output steps: a grid time this close to a phase end belongs to that phase
 _STATE_INDEX = {n: i for i, n in enumerate(("V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi",
                                             "x_E", "y_E", "z_E"))}
 
@@ -61,18 +76,57 @@ def _event(function, direction: float):
     return function
 
 
+def _beyond(gap: float, direction: float, tolerance: float) -> bool:
+    """True when ``gap = q − value`` is on the side a crossing in ``direction`` starts from, by more than
+    ``tolerance`` (either side for direction 0)."""
+    if direction > 0.0:
+        return gap < -tolerance
+    if direction < 0.0:
+        return gap > tolerance
+    return abs(gap) > tolerance
+
+
+def _crossing_function(q, value: float, direction: float, tolerance: float, start: float):
+    """The event function ``q − value`` of a crossing in ``direction``.
+
+    When the start is not already on the side the crossing starts from (by more than ``tolerance``), the
+    function is NaN until the quantity has been there at a solver step (scipy detects no crossing next to
+    a NaN): neither the start point nor rounding noise around the value ends a phase."""
+    if _beyond(start - value, direction, tolerance):
+        return lambda t, y: q(t, y) - value
+    armed = False
+
+    def g(t, y):
+        nonlocal armed
+        gap = q(t, y) - value
+        if not armed:
+            if not _beyond(gap, direction, tolerance):
+                return math.nan
+            armed = True
+        return gap
+
+    return g
+
+
 def end_events(conditions: tuple[EndCondition, ...], t0: float, y0: np.ndarray, law, vehicle):
-    """(events, labels) of the crossing conditions; the direction is inferred from the start value."""
+    """(events, labels) of the crossing conditions.
+
+    Without a direction, a condition ends the phase when the quantity reaches the value from the side it
+    starts on; when it starts at the value (within :data:`START_TOLERANCE`), when it comes back to it
+    after leaving it. With a direction, the quantity must first be on the far side of the value (below
+    it for ``up``) by more than that tolerance."""
     events, labels = [], []
     for cond in conditions:
         if cond.quantity == "time":
             continue
         q = quantity_function(cond.quantity, law, vehicle)
+        start = q(t0, y0)
+        tolerance = START_TOLERANCE * max(1.0, abs(cond.value))
         direction = {"up": 1.0, "down": -1.0, "any": 0.0}.get(cond.direction or "", None)
         if direction is None:
-            start = q(t0, y0)
-            direction = 1.0 if start < cond.value else -1.0 if start > cond.value else 0.0
-        events.append(_event(lambda t, y, q=q, v=cond.value: q(t, y) - v, direction))
+            gap = start - cond.value
+            direction = 0.0 if abs(gap) <= tolerance else 1.0 if gap < 0.0 else -1.0
+        events.append(_event(_crossing_function(q, cond.value, direction, tolerance, start), direction))
         labels.append(f"{cond.key} = {cond.display:g}")
     return events, labels
 
@@ -88,42 +142,106 @@ def safety_events():
     return events, labels
 
 
+def outside_domain(t: float, y: np.ndarray) -> str | None:
+    """Which safety bound (label) the state is already beyond, or None inside the model's domain."""
+    if not np.all(np.isfinite(y)):
+        return "the state is not finite"
+    for event, label in zip(*safety_events(), strict=True):
+        g = event(t, y)
+        if g * event.direction > 0.0:       # beyond the bound on the side its crossing leads to
+            return label
+    return None
+
+
+def sample_grid(first: int, t0: float, t_stop: float, dt: float) -> np.ndarray:
+    """The output times of a phase: grid times ``k·dt`` (k ≥ ``first``) in [t0, t_stop], a grid time
+    within rounding of t_stop (or t0) moved onto it."""
+    def slack(x: float) -> float:
+        return GRID_TOLERANCE + 8.0 * np.finfo(float).eps * abs(x)
+
+    lo, hi = t0 / dt, t_stop / dt
+    k0 = max(first, math.ceil(lo - slack(lo)))
+    k1 = math.floor(hi + slack(hi))
+    return np.clip(np.arange(k0, k1 + 1) * dt, t0, t_stop)
+
+
+def _pieces(max_step, t0: float, t_stop: float) -> list[tuple[float, float, float]]:
+    if callable(max_step):
+        return max_step(t0, t_stop)
+    return [(t0, t_stop, max_step)]
+
+
 def integrate_phase(rhs, t0: float, y0: np.ndarray, conditions: tuple[EndCondition, ...], cap_s: float,
-                    grid_dt: float, integ: Integrator, max_step: float, law, vehicle,
-                    include_start: bool) -> PhaseRun:
-    """Integrate from (t0, y0) until an end condition, a safety event or the duration cap."""
+                    grid_dt: float, integ: Integrator, max_step, law, vehicle, first_sample: int = 0,
+                    cap_is_default: bool = False) -> PhaseRun:
+    """Integrate from (t0, y0) until an end condition, a safety event or the duration cap.
+
+    ``max_step``: a step bound, or ``f(t0, t_stop) -> [(t_a, t_b, bound), ...]`` pieces of the phase
+    with their own bounds. ``first_sample``: the first grid index the phase may emit."""
+    y0 = np.asarray(y0, float)
     timed = [c.value for c in conditions if c.quantity == "time"]
     duration = min([cap_s, *timed])
     t_stop = t0 + duration
+    t_eval = sample_grid(first_sample, t0, t_stop, grid_dt)
+    outside = outside_domain(t0, y0)
+    if outside is not None:
+        keep = t_eval.size > 0 and t_eval[0] == t0 and _evaluates(rhs, t0, y0)
+        return PhaseRun(t_eval[:1] if keep else np.zeros(0), y0[None, :] if keep else np.zeros((0, 12)), t0, y0,
+                        f"failed: {outside} at the phase start", "failed", 0)
     events, labels = end_events(conditions, t0, y0, law, vehicle)
     safety, safety_labels = safety_events()
-    k0 = math.ceil(t0 / grid_dt - 1e-9) if include_start else math.floor(t0 / grid_dt + 1e-9) + 1
-    t_eval = np.arange(k0, math.floor(t_stop / grid_dt + 1e-9) + 1) * grid_dt
-    t_eval = t_eval[(t_eval >= t0) & (t_eval <= t_stop)]
-    extra = not (t_eval.size and abs(t_eval[-1] - t_stop) < 1e-9)
-    try:
-        sol = solve_ivp(rhs, (t0, t_stop), y0, method=integ.method, events=events + safety,
-                        t_eval=np.append(t_eval, t_stop) if extra else t_eval,
-                        rtol=integ.rtol, atol=integ.atol, max_step=max_step)
-    except (ValueError, ArithmeticError) as exc:
-        return PhaseRun(np.zeros(0), np.zeros((0, 12)), t0, np.asarray(y0, float),
-                        f"failed: the model could not be evaluated ({exc})", "failed", 0)
-    t, y = sol.t, sol.y.T
-    y_final = y[-1] if len(t) else np.asarray(y0, float)
-    if extra and len(t) and t[-1] == t_stop:
-        t, y = t[:-1], y[:-1]
-    if sol.status == -1:
-        t_last = float(sol.t[-1]) if len(sol.t) else t0
-        return PhaseRun(t, y, t_last, np.asarray(y_final, float), f"failed: {sol.message}", "failed", sol.nfev)
-    for i, times in enumerate(sol.t_events):
-        if len(times):
-            t_end, y_end = float(times[0]), np.asarray(sol.y_events[i][0], float)
-            if i < len(events):
-                return PhaseRun(t, y, t_end, y_end, labels[i], "ok", sol.nfev)
-            return PhaseRun(t, y, t_end, y_end, f"failed: {safety_labels[i - len(events)]}", "failed", sol.nfev)
-    y_end = np.asarray(y_final, float)
+    t_parts, y_parts, nfev = [], [], 0
+    t_a, y_a = t0, y0
+    for _, t_b, step in _pieces(max_step, t0, t_stop):
+        inside = t_eval[(t_eval > t_a) | ((t_eval == t_a) & (t_a == t0))]
+        inside = inside[inside <= t_b]
+        extra = not (inside.size and inside[-1] == t_b)
+        try:
+            sol = solve_ivp(rhs, (t_a, t_b), y_a, method=integ.method, events=events + safety,
+                            t_eval=np.append(inside, t_b) if extra else inside,
+                            rtol=integ.rtol, atol=integ.atol, max_step=step)
+        except (ValueError, ArithmeticError) as exc:
+            t, y = _joined(t_parts, y_parts)
+            return PhaseRun(t, y, t_a, y_a, f"failed: the model could not be evaluated ({exc})", "failed", nfev)
+        nfev += sol.nfev
+        t, y = sol.t, sol.y.T
+        y_final = np.asarray(y[-1] if len(t) else y_a, float)
+        t_final = float(t[-1]) if len(t) else t_a
+        if extra and len(t) and t[-1] == t_b:
+            t, y = t[:-1], y[:-1]
+        t_parts.append(t)
+        y_parts.append(y)
+        if sol.status == -1:
+            t, y = _joined(t_parts, y_parts)
+            return PhaseRun(t, y, t_final, y_final, f"failed: {sol.message}", "failed", nfev)
+        for i, times in enumerate(sol.t_events):
+            if len(times):
+                t, y = _joined(t_parts, y_parts)
+                t_end, y_end = float(times[0]), np.asarray(sol.y_events[i][0], float)
+                if i < len(events):
+                    return PhaseRun(t, y, t_end, y_end, labels[i], "ok", nfev)
+                return PhaseRun(t, y, t_end, y_end, f"failed: {safety_labels[i - len(events)]}", "failed", nfev)
+        t_a, y_a = t_b, y_final
+    t, y = _joined(t_parts, y_parts)
     if timed and duration == min(timed):
-        return PhaseRun(t, y, t_stop, y_end, f"time_s = {duration:g}", "ok", sol.nfev)
+        return PhaseRun(t, y, t_stop, y_a, f"time_s = {duration:g}", "ok", nfev)
     waiting = ", ".join(labels) or "its end condition"
-    return PhaseRun(t, y, t_stop, y_end, f"max_duration_s = {cap_s:g} reached before {waiting}", "incomplete",
-                    sol.nfev)
+    cap = f"max_duration_s = {cap_s:g}" + (" (the default cap; set max_duration_s to fly longer)"
+                                           if cap_is_default else "")
+    return PhaseRun(t, y, t_stop, y_a, f"{cap} reached before {waiting}", "incomplete", nfev)
+
+
+def _evaluates(rhs, t: float, y: np.ndarray) -> bool:
+    """True when the right-hand side gives finite rates at (t, y) (the start sample can be stored)."""
+    try:
+        return bool(np.all(np.isfinite(rhs(t, y))))
+    except (ValueError, ArithmeticError):
+        return False
+
+
+def _joined(t_parts, y_parts) -> tuple[np.ndarray, np.ndarray]:
+    if not t_parts:
+        return np.zeros(0), np.zeros((0, 12))
+    if len(t_parts) == 1:
+        return t_parts[0], y_parts[0]
+    return np.concatenate(t_parts), np.vstack(y_parts).reshape(-1, 12)

@@ -40,6 +40,7 @@ from airship_cli.yamlio import (
 )
 
 KIND = "simulation"
+MAX_DURATION_S = schema.MAX_DURATION_S
 SELECTORS = ("special", "designed", "point")
 
 
@@ -116,22 +117,30 @@ class _Builder:
             if names.index(name) != i:
                 raise self.fail(("phases", i, "name"), f"phase name '{name}' is used twice")
         integ = spec.integrator
+        disturbances = self.disturbances(spec.disturbances)
+        if integ.rhs == "reference" and disturbances.any:
+            raise self.fail(("integrator", "rhs"), "wind, gusts and turbulence need the fast right-hand side: "
+                            "remove 'rhs: reference' (or the disturbances)")
+        offset, offset_where = self.offset(initial.offset)
         return Simulation(
             name=spec.name, description=spec.description, source=self.doc.source, text=self.doc.text,
             initial_trim=self.trim(("initial", "trim"), initial.trim),
             phases=tuple(self.phase(("phases", i), p) for i, p in enumerate(spec.phases)),
             altitude_m=initial.altitude_m, heading_rad=math.radians(initial.heading_deg),
-            position_m=tuple(initial.position_m), offset=self.offset(initial.offset),
-            disturbances=self.disturbances(spec.disturbances), sample_rate_hz=spec.output.sample_rate_hz,
+            position_m=tuple(initial.position_m), offset=offset, offset_where=offset_where,
+            disturbances=disturbances, sample_rate_hz=spec.output.sample_rate_hz,
             integrator=Integrator(integ.method, integ.rtol, integ.atol, integ.max_step_s, integ.rhs),
             saturate=spec.saturate)
 
-    def offset(self, values: dict) -> dict[str, float]:
-        out = {}
+    def offset(self, values: dict) -> tuple[dict[str, float], dict[str, Where]]:
+        """(state name -> SI offset, state name -> where it is written)."""
+        out, where = {}, {}
         for key, value in values.items():
-            name, factor, _ = self.quantity(("initial", "offset", key), key, state_quantities(), "state")
+            path = ("initial", "offset", key)
+            name, factor, _ = self.quantity(path, key, state_quantities(), "state")
             out[name] = float(value) * factor
-        return out
+            where[name] = self.where(path)
+        return out, where
 
     def source(self, path: KeyPath, spec) -> BranchSource:
         given = [k for k in ("scenario", "result") if getattr(spec, k)]
@@ -250,8 +259,17 @@ class _Builder:
         trim = self.trim((*path, "switch"), spec.switch) if kind == "switch" else None
         sched = self.schedule((*path, "schedule"), spec.schedule) if kind == "schedule" else None
         until = tuple(self.end((*path, "until", k), k, v) for k, v in spec.until.items())
-        return PhaseSpec(name=spec.name, kind=kind, until=until, max_duration_s=spec.max_duration_s,
-                         settle_s=spec.settle_s, trim=trim, schedule=sched)
+        cap, default_cap = spec.max_duration_s, "max_duration_s" not in spec.model_fields_set
+        for cond in until:
+            if cond.quantity != "time" or cond.value <= cap:
+                continue
+            if not default_cap:
+                raise self.fail((*path, "until", cond.key), f"time_s = {cond.value:g} is longer than the phase's "
+                                f"max_duration_s = {cap:g}: the phase would stop incomplete at max_duration_s; "
+                                "raise max_duration_s or shorten time_s")
+            cap = cond.value                  # the default cap never cuts a phase's own duration short
+        return PhaseSpec(name=spec.name, kind=kind, until=until, max_duration_s=cap, settle_s=spec.settle_s,
+                         trim=trim, schedule=sched, max_duration_default=default_cap)
 
     def end(self, path: KeyPath, key: str, value) -> EndCondition:
         direction = None
@@ -265,8 +283,9 @@ class _Builder:
             raise self.fail(path, f"expected a finite number or {{value: ..., direction: up|down|any}} "
                             f"(got {value!r})")
         if key == "time_s":
-            if value <= 0 or direction is not None:
-                raise self.fail(path, "time_s is the phase's duration: a positive number of seconds")
+            if value <= 0 or value > MAX_DURATION_S or direction is not None:
+                raise self.fail(path, "time_s is the phase's duration: a positive number of seconds "
+                                f"(at most {MAX_DURATION_S:g})")
             return EndCondition(key, "time", float(value), display=float(value))
         name, factor, _ = self.quantity(path, key, end_quantities(), "end condition")
         return EndCondition(key, name, float(value) * factor, direction, float(value))

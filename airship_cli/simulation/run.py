@@ -10,11 +10,11 @@ from datetime import UTC, datetime
 import numpy as np
 
 from airship_cli import __version__
-from airship_cli.errors import RunError
+from airship_cli.errors import RunError, ScenarioError
 from airship_cli.simulation import controls as laws
-from airship_cli.simulation.disturbances import gust_function, max_step_for
+from airship_cli.simulation.disturbances import gust_function, max_step_plan
 from airship_cli.simulation.fastrhs import check_against_model, make_rhs
-from airship_cli.simulation.integrate import PhaseRun, integrate_phase
+from airship_cli.simulation.integrate import ALTITUDE_RANGE, PhaseRun, integrate_phase
 from airship_cli.simulation.result import PhaseRecord, SimulationResult, SimulationRun
 from airship_cli.simulation.samples import run_metrics, sampled_columns
 from airship_cli.simulation.spec import PhaseSpec, Simulation
@@ -35,14 +35,39 @@ class _Flight:
     trim: Trim | None
     airspeed0: float
     warnings: list[str] = field(default_factory=list)
+    next_sample: int = 0          # the next index of the output grid k / sample_rate_hz to emit
+
+
+def _input_error(where, message: str) -> ScenarioError:
+    return ScenarioError(message, source=where.source, key=where.key, line=where.line)
+
+
+def _altitude_of_trim(sim: Simulation, trim: Trim) -> float:
+    """The altitude of the trim's density; a density outside the flown atmosphere is an input error."""
+    from airship_cli.model.atmosphere import altitude_from_density, density_from_altitude
+
+    lo, hi = ALTITUDE_RANGE
+    try:
+        altitude = float(altitude_from_density(trim.density))
+    except ValueError:
+        altitude = math.nan
+    if not lo <= altitude <= hi:
+        rho_lo, rho_hi = (float(density_from_altitude(h)) for h in (hi, lo))
+        raise _input_error(sim.initial_trim.where, f"the trim's density {trim.density:.6g} kg/m^3 is outside the "
+                           f"standard atmosphere flown ({rho_lo:.4g} .. {rho_hi:.4g} kg/m^3, altitude {lo:g} m .. "
+                           f"{hi / 1000:g} km); give initial.altitude_m to fly the trim at another altitude")
+    return altitude
 
 
 def initial_state(sim: Simulation, trim: Trim, warnings: list[str]) -> np.ndarray:
-    """Trim's 8 states, heading, position and altitude (from the trim's density unless given), + offsets."""
-    from airship_cli.model import STATE12_NAMES
-    from airship_cli.model.atmosphere import altitude_from_density, density_from_altitude
+    """Trim's 8 states, heading, position and altitude (from the trim's density unless given), + offsets.
 
-    altitude = sim.altitude_m if sim.altitude_m is not None else float(altitude_from_density(trim.density))
+    An initial altitude outside the standard atmosphere flown (from the trim's density or after a z_E
+    offset) is a :class:`ScenarioError` naming the key."""
+    from airship_cli.model import STATE12_NAMES
+    from airship_cli.model.atmosphere import density_from_altitude
+
+    altitude = sim.altitude_m if sim.altitude_m is not None else _altitude_of_trim(sim, trim)
     if sim.altitude_m is not None:
         rho = float(density_from_altitude(altitude))
         if abs(rho / trim.density - 1.0) > 1e-6:
@@ -51,6 +76,11 @@ def initial_state(sim: Simulation, trim: Trim, warnings: list[str]) -> np.ndarra
     y = np.concatenate([trim.states, [sim.heading_rad, sim.position_m[0], sim.position_m[1], -altitude]])
     for name, value in sim.offset.items():
         y[STATE12_NAMES.index(name)] += value
+    lo, hi = ALTITUDE_RANGE
+    if not lo <= -y[11] <= hi:
+        where = sim.offset_where.get("z_E", sim.initial_trim.where)
+        raise _input_error(where, f"the initial altitude after the offset is {-y[11]:.6g} m (z_E = {y[11]:.6g} m), "
+                           f"outside the standard atmosphere flown ({lo:g} m .. {hi / 1000:g} km)")
     return y
 
 
@@ -70,9 +100,7 @@ def _rhs(sim: Simulation, flight: _Flight, vehicle, law):
     y, t = flight.y, flight.t
     from airship_cli.simulation.fastrhs import isa_density
 
-    if sim.integrator.rhs == "reference":
-        if sim.disturbances.any:
-            raise RunError("disturbances need the fast right-hand side (integrator.rhs: fast)")
+    if sim.integrator.rhs == "reference":      # the loader refuses disturbances with it
         return reference_rhs(vehicle, law)
     gap = check_against_model(vehicle, y, law(t, -y[11], isa_density(-y[11])))
     if gap <= FAST_RHS_TOLERANCE:
@@ -98,14 +126,17 @@ def _plan(phase: PhaseSpec, flight: _Flight, saturate: bool):
     return laws.schedule_law(schedule, flight.t, flight.controls), False, vehicle, None, schedule
 
 
-def _fly_phase(sim: Simulation, phase: PhaseSpec, flight: _Flight, first: bool):
+def _fly_phase(sim: Simulation, phase: PhaseSpec, flight: _Flight):
     raw, constant, vehicle, trim, schedule = _plan(phase, flight, sim.saturate)
     clip = laws.clipper(vehicle, sim.saturate)
     law = laws.clipped_law(raw, clip, constant)
     rhs = _rhs(sim, flight, vehicle, law)
-    max_step = max_step_for(sim.disturbances, sim.integrator.max_step_s)
-    run = integrate_phase(rhs, flight.t, flight.y, phase.until, phase.max_duration_s, 1.0 / sim.sample_rate_hz,
-                          sim.integrator, max_step, law, vehicle, include_start=first)
+    max_step = max_step_plan(sim.disturbances, sim.integrator.max_step_s)
+    dt = 1.0 / sim.sample_rate_hz
+    run = integrate_phase(rhs, flight.t, flight.y, phase.until, phase.max_duration_s, dt, sim.integrator,
+                          max_step, law, vehicle, first_sample=flight.next_sample,
+                          cap_is_default=phase.max_duration_default)
+    next_sample = round(float(run.t[-1]) / dt) + 1 if run.t.size else flight.next_sample
     columns = sampled_columns(run, rhs, raw, law, vehicle, sim.disturbances, flight.airspeed0)
     metrics, notes = phase_metrics(run.t, run.y, flight.y, run.y_end, flight.t, run.t_end, phase.settle_s,
                                    phase.kind, trim, schedule)
@@ -118,7 +149,7 @@ def _fly_phase(sim: Simulation, phase: PhaseSpec, flight: _Flight, first: bool):
     end_controls = law(run.t_end, -run.y_end[11], _axis_value("density", run.y_end))
     return record, run, columns, _Flight(run.t_end, run.y_end, vehicle, end_controls,
                                          trim if phase.kind != "schedule" else None, flight.airspeed0,
-                                         flight.warnings)
+                                         flight.warnings, next_sample)
 
 
 def _axis_value(against: str, y: np.ndarray) -> float:
@@ -138,7 +169,7 @@ def run_simulation(sim: Simulation) -> SimulationResult:
     records, runs, pieces = [], [], []
     status, message = "ok", "every phase reached its end condition"
     for i, phase in enumerate(sim.phases):
-        record, run, columns, flight = _fly_phase(sim, phase, flight, first=i == 0)
+        record, run, columns, flight = _fly_phase(sim, phase, flight)
         records.append(record)
         runs.append(run)
         pieces.append(columns)

@@ -7,9 +7,21 @@ its top-level ``kind: simulation``.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictInt
+
+MAX_DURATION_S = 1e7            # s: the longest phase (max_duration_s, time_s)
+DEFAULT_MAX_DURATION_S = 36_000.0
+# Disturbance bounds: beyond them the flight is meaningless for an airship (a gust or turbulence stronger
+# than several times the airspeed, a gust shorter than the time the air takes to pass a fin) and the
+# solver's step bound or error control can stall the run.
+MAX_WIND_MPS = 100.0            # each component of the steady wind
+MAX_GUST_MPS = 50.0             # each component of a gust's peak velocity (as the turbulence intensity)
+MIN_GUST_DURATION_S = 0.1
+MIN_TURBULENCE_STEP_S = 0.01
+WindComponent = Annotated[float, Field(ge=-MAX_WIND_MPS, le=MAX_WIND_MPS)]
+GustComponent = Annotated[float, Field(ge=-MAX_GUST_MPS, le=MAX_GUST_MPS)]
 
 
 class _Strict(BaseModel):
@@ -67,7 +79,7 @@ class PhaseSpec(_Strict):
     switch: TrimSpec | None = None
     schedule: ScheduleSpec | None = None
     until: dict[str, Any] = Field(min_length=1)   # number or CrossingSpec, checked by the loader
-    max_duration_s: float = Field(default=36_000.0, gt=0, le=1e7)
+    max_duration_s: float = Field(default=DEFAULT_MAX_DURATION_S, gt=0, le=MAX_DURATION_S)   # default: ≥ time_s
     settle_s: float | None = Field(default=None, ge=0)
 
 
@@ -80,13 +92,13 @@ class InitialSpec(_Strict):
 
 
 class WindSpec(_Strict):
-    velocity_mps: tuple[float, float, float]
+    velocity_mps: tuple[WindComponent, WindComponent, WindComponent]
 
 
 class GustSpec(_Strict):
     start_s: float = Field(ge=0)
-    duration_s: float = Field(gt=0)
-    velocity_mps: tuple[float, float, float]
+    duration_s: float = Field(ge=MIN_GUST_DURATION_S, le=MAX_DURATION_S)
+    velocity_mps: tuple[GustComponent, GustComponent, GustComponent]
 
 
 class TurbulenceSpec(_Strict):
@@ -94,7 +106,7 @@ class TurbulenceSpec(_Strict):
     intensity_mps: float = Field(ge=0, le=50)
     scale_length_m: float = Field(default=533.0, gt=0, le=1e5)
     seed: StrictInt = 0
-    step_s: float = Field(default=0.5, gt=0, le=10)
+    step_s: float = Field(default=0.5, ge=MIN_TURBULENCE_STEP_S, le=10)
 
 
 class DisturbanceSpec(_Strict):

@@ -82,6 +82,7 @@ class PhaseSpec:
     settle_s: float | None = None
     trim: TrimRef | None = None
     schedule: ScheduleRef | None = None
+    max_duration_default: bool = False    # max_duration_s not written: the default cap
 
 
 @dataclass(frozen=True)
@@ -137,6 +138,7 @@ class Simulation:
     heading_rad: float = 0.0
     position_m: tuple[float, float] = (0.0, 0.0)
     offset: dict[str, float] = field(default_factory=dict)     # 12-state name -> SI offset
+    offset_where: dict[str, Where] = field(default_factory=dict)   # 12-state name -> where it is written
     disturbances: Disturbances = Disturbances()
     sample_rate_hz: float = 1.0
     integrator: Integrator = Integrator()

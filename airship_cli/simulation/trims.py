@@ -229,16 +229,32 @@ def _at_parameter(src: _Source, value: float, occurrence: int, where: Where):
     tol = END_TOLERANCE * max(1.0, float(np.ptp(p)))
     if p.min() - tol <= value <= p.max() + tol:  # a branch end is located to rounding only
         value = min(max(value, float(p.min())), float(p.max()))
-    d = p - value
-    hits = np.flatnonzero((d[:-1] * d[1:] <= 0.0) & (p[:-1] != p[1:]))
-    if hits.size <= occurrence:
-        raise _fail(where, f"{branch.parameter_name} = {value:.6g} ({branch.parameter_unit}) is not on the "
-                    f"branch (it spans {p.min():.6g} .. {p.max():.6g})")
-    i = int(hits[occurrence])
-    w = (value - p[i]) / (p[i + 1] - p[i])
+    hits = crossings(p, value)
+    if len(hits) <= occurrence:
+        text = f"{branch.parameter_name} = {value:.6g} ({branch.parameter_unit})"
+        if hits:
+            raise _fail(where, f"the branch passes {text} {len(hits)} time(s) only; index {occurrence} asks for "
+                        f"passage {occurrence + 1}")
+        raise _fail(where, f"{text} is not on the branch (it spans {p.min():.6g} .. {p.max():.6g})")
+    i, w = hits[occurrence]
     u0 = _unknowns(mp, branch.states[i], branch.controls[i])
+    if w == 0.0:
+        return u0, value
     u1 = _unknowns(mp, branch.states[i + 1], branch.controls[i + 1])
     return (1.0 - w) * u0 + w * u1, value
+
+
+def crossings(p: np.ndarray, value: float) -> list[tuple[int, float]]:
+    """Where the branch parameter ``p`` passes ``value``, in branch order, each passage once: (i, w) with
+    the value at ``(1 − w)·p[i] + w·p[i+1]`` (w = 0: at the stored point i; a run of points at the value
+    counts once)."""
+    d = np.asarray(p, float) - value
+    at = d == 0.0
+    points = np.flatnonzero(at & ~np.r_[False, at[:-1]])
+    between = np.flatnonzero(d[:-1] * d[1:] < 0.0)
+    hits = [(int(i), 0.0) for i in points]
+    hits += [(int(i), float(-d[i] / (d[i + 1] - d[i]))) for i in between]
+    return sorted(hits)
 
 
 def _correct(mp, u, lam: float, where: Where) -> np.ndarray:

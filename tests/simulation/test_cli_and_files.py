@@ -118,3 +118,22 @@ def test_a_failed_flight_is_written_with_its_status_and_exits_1(tmp_path):
         pytest.skip("this calibration flies the full-deflection spin")
     assert res.exit_code == 1 and run.phases[0].status == run.status
     assert run.message.startswith("phase spin:")
+
+
+def test_phase_notes_survive_the_file_round_trip(scenario, tmp_path):
+    import dataclasses
+
+    from airship_cli.simulation import load_simulation, run_simulation
+
+    result = run_simulation(load_simulation(scenario))
+    run = result.runs["short"]
+    notes = (("flew beyond the branch (density 0.075 .. 1.2 kg/m^3); the end controls were held there",
+              "a; b; c"), ())
+    phases = tuple(dataclasses.replace(p, notes=n) for p, n in zip(run.phases, notes, strict=True))
+    result = dataclasses.replace(result, runs={"short": dataclasses.replace(run, phases=phases)})
+    write_simulation(result, tmp_path / "n.h5")
+    assert [p.notes for p in read_simulation(tmp_path / "n.h5").runs["short"].phases] == list(notes)
+    with h5py.File(tmp_path / "n.h5", "a") as f:            # a file written before note_text existed
+        del f["simulations/short/phases/note_text"], f["simulations/short/phases/note_phase"]
+    old = read_simulation(tmp_path / "n.h5").runs["short"].phases
+    assert old[0].notes[-1] == "c" and old[1].notes == ()

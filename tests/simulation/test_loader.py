@@ -131,3 +131,41 @@ def test_replacing_a_trim_reference_value_never_crashes(key, value):
     data = yaml.safe_load(BASE)
     data["initial"]["trim"][key] = value
     _try(yaml.safe_dump(data))
+
+
+@pytest.mark.parametrize("extra, key, words", [
+    ("disturbances:\n  gusts: [{start_s: 0, duration_s: 1.0e-300, velocity_mps: [0, 1, 0]}]\n",
+     "disturbances.gusts[0].duration_s", "greater than or equal to 0.1"),
+    ("disturbances:\n  gusts: [{start_s: 0, duration_s: 5, velocity_mps: [0, 1.0e+300, 0]}]\n",
+     "disturbances.gusts[0].velocity_mps[1]", "less than or equal to 50"),
+    ("disturbances:\n  wind: {velocity_mps: [1.0e+300, 0, 0]}\n", "disturbances.wind.velocity_mps[0]",
+     "less than or equal to 100"),
+    ("disturbances:\n  turbulence: {intensity_mps: 1, step_s: 1.0e-300}\n", "disturbances.turbulence.step_s",
+     "greater than or equal to 0.01"),
+])
+def test_extreme_disturbance_values_are_refused_with_their_bounds(extra, key, words):
+    with pytest.raises(ScenarioError) as info:
+        load(BASE + extra)
+    assert info.value.key == key and words in info.value.message, info.value.describe()
+    assert info.value.line is not None
+
+
+def test_disturbances_with_the_reference_rhs_are_refused_at_load_time():
+    with pytest.raises(ScenarioError) as info:
+        load(BASE + "integrator: {rhs: reference}\ndisturbances:\n  wind: {velocity_mps: [0, 2, 0]}\n")
+    assert info.value.key == "integrator.rhs" and "fast right-hand side" in info.value.message
+    assert load(BASE + "integrator: {rhs: reference}\n").integrator.rhs == "reference"
+
+
+def test_a_time_end_longer_than_the_written_max_duration_is_refused():
+    with pytest.raises(ScenarioError) as info:
+        load(BASE.replace("until: {time_s: 500}", "until: {time_s: 500}\n    max_duration_s: 400"))
+    assert info.value.key == "phases[0].until.time_s" and "max_duration_s = 400" in info.value.message
+
+
+def test_a_time_end_raises_the_default_duration_cap():
+    level, turn = load(BASE.replace("until: {time_s: 500}", "until: {time_s: 40000}")).phases
+    assert level.max_duration_s == 40000.0 and level.max_duration_default
+    assert turn.max_duration_s == 36000.0
+    with pytest.raises(ScenarioError, match="at most 1e"):
+        load(BASE.replace("until: {time_s: 500}", "until: {time_s: 1.0e+300}"))

@@ -114,3 +114,62 @@ def test_a_turbulent_flight_is_reproducible():
     _, two = fly(sim_text(STABLE_LEVEL, phases, extra))
     np.testing.assert_array_equal(one.states, two.states)
     assert np.abs(one.states[:, 1] - one.states[0, 1]).max() > 1e-4
+
+
+PER_FIN_LEVEL = "{scenario: straight_level_per_fin.yaml, pick: {parameter_deg: 1.3145}}"
+
+
+def test_fast_rhs_equals_the_model_for_the_per_fin_tail(vehicles):
+    rng = np.random.default_rng(11)
+    for vehicle in vehicles:
+        per_fin = vehicle.with_values({"aerodynamics.fins.model": "per_fin"})
+        assert per_fin.params.per_fin
+        for _ in range(200):
+            y = np.r_[rng.uniform(2.0, 30.0), rng.uniform(-0.5, 0.5, 2), rng.uniform(-0.05, 0.05, 3),
+                      rng.uniform(-0.6, 0.6, 2), rng.uniform(-3.0, 3.0), rng.uniform(-1e4, 1e4, 2),
+                      -rng.uniform(0.0, 30_000.0)]
+            u = rng.uniform([0, -0.5, -0.5, -0.5, -1.5], [1, 0.5, 0.5, 0.5, 1.5])
+            assert check_against_model(per_fin, y, u) < 1e-12
+
+
+def test_a_per_fin_vehicle_flies_the_fast_rhs_with_disturbances():
+    from tests.simulation.conftest import DATA
+
+    phases = "- {name: hold, hold: {}, until: {time_s: 200}}\n"
+    extra = ("disturbances:\n  wind: {velocity_mps: [0, 2, 0]}\n"
+             "  gusts: [{start_s: 50, duration_s: 20, velocity_mps: [0, 0, -2.0]}]\n")
+    result, run = fly(sim_text(PER_FIN_LEVEL, phases, extra), base=DATA)
+    assert run.status == "ok" and not any("right-hand side" in w for w in result.warnings), result.warnings
+    gust_w, _ = run.column("gust_w")
+    assert np.abs(gust_w).max() == pytest.approx(2.0, rel=0.05)
+    # still air: the fast rhs flies the same trajectory as the reference (the model's own numpy function)
+    fast_result, fast = fly(sim_text(PER_FIN_LEVEL, phases, "output: {sample_rate_hz: 0.1}\n"), base=DATA)
+    _, ref = fly(sim_text(PER_FIN_LEVEL, phases, "output: {sample_rate_hz: 0.1}\nintegrator: {rhs: reference}\n"),
+                 base=DATA)
+    assert not fast_result.warnings
+    np.testing.assert_allclose(fast.states, ref.states, rtol=1e-6, atol=1e-6)
+
+
+def test_a_gust_bounds_the_solver_step_only_inside_its_window(monkeypatch):
+    import airship_cli.simulation.integrate as integrate
+
+    calls = []
+
+    def recording(fun, t_span, y0, **kwargs):
+        calls.append((float(t_span[0]), float(t_span[1]), kwargs["max_step"]))
+        return real(fun, t_span, y0, **kwargs)
+
+    real = integrate.solve_ivp
+    monkeypatch.setattr(integrate, "solve_ivp", recording)
+    phases = "- {name: hold, hold: {}, until: {time_s: 600}}\n"
+    never = "disturbances:\n  gusts: [{start_s: 1000000, duration_s: 0.5, velocity_mps: [0, 1, 0]}]\n"
+    fly(sim_text(STABLE_LEVEL, phases, never))
+    assert calls == [(0.0, 600.0, 60.0)]                    # a gust the phase never meets costs nothing
+    calls.clear()
+    gust = ("disturbances:\n  gusts: [{start_s: 10.3, duration_s: 0.5, velocity_mps: [0, 1, 0]}]\n"
+            "output: {sample_rate_hz: 4}\n")
+    _, run = fly(sim_text(STABLE_LEVEL, phases, gust))
+    assert calls == [(0.0, 10.3, 60.0), (10.3, 10.8, 0.0625), (10.8, 600.0, 60.0)]
+    np.testing.assert_allclose(np.diff(run.time), 0.25)     # the pieces neither drop nor repeat a sample
+    gust_v, _ = run.column("gust_v")
+    assert np.abs(gust_v).max() > 0.5

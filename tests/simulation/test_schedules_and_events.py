@@ -127,3 +127,54 @@ def test_a_trim_picked_at_the_branch_end_is_found_despite_rounding():
         trims._at_parameter(Src(), value, 0, ("initial", "trim"))
     except Exception as exc:  # anything but "not on the branch" (the fake has no problem to re-solve)
         assert "not on the branch" not in str(exc)
+
+
+RUDDER_KICK = "schedule: {against: time, table: {time_s: [0, 5, 15, 20], rudder_deg: [0, 5, 5, 0]}}"
+
+
+@pytest.mark.parametrize("until", ["{phi_deg: 0, time_s: 100}", "{beta_deg: {value: 0, direction: up}, time_s: 100}",
+                                   "{beta_deg: {value: 0, direction: any}, time_s: 100}"])
+def test_an_end_value_equal_to_the_start_value_does_not_end_the_phase_at_the_start(until):
+    # the level trim has phi = beta = 0 (to rounding): neither the start point nor noise is a crossing
+    _, run = fly(sim_text(STABLE_LEVEL, f"- {{name: level, hold: {{}}, until: {until}}}\n"))
+    phase = run.phases[0]
+    assert phase.status == "ok" and phase.end_reason == "time_s = 100", phase.end_reason
+    assert phase.t_end == pytest.approx(100.0)
+
+
+def test_an_end_value_equal_to_the_start_value_ends_the_phase_when_the_flight_comes_back_to_it():
+    # a rudder kick from beta = 0: beta leaves 0 (up to ~1.5 deg) and comes back to it
+    _, run = fly(sim_text(STABLE_LEVEL, f"- {{name: kick, {RUDDER_KICK}, until: {{beta_deg: 0, time_s: 2000}}}}\n"))
+    phase = run.phases[0]
+    assert phase.status == "ok" and phase.end_reason == "beta_deg = 0"
+    assert 20.0 < phase.t_end < 2000.0
+    assert np.degrees(run.states[:, 2]).max() > 1.0
+
+
+def test_a_time_only_phase_longer_than_the_default_cap_flies_its_whole_time():
+    _, run = fly(sim_text(STABLE_LEVEL, "- {name: long, hold: {}, until: {time_s: 40000}}\n",
+                          "output: {sample_rate_hz: 0.01}\n"))
+    phase = run.phases[0]
+    assert run.status == "ok" and phase.end_reason == "time_s = 40000"
+    assert phase.t_end == pytest.approx(40000.0) and run.time[-1] == pytest.approx(40000.0)
+
+
+def test_the_default_duration_cap_is_named_when_it_stops_a_phase():
+    _, run = fly(sim_text(STABLE_LEVEL, "- {name: wait, hold: {}, until: {altitude_m: 30000}}\n",
+                          "output: {sample_rate_hz: 0.01}\n"))
+    assert run.status == "incomplete"
+    assert "max_duration_s = 36000 (the default cap; set max_duration_s to fly longer) reached before " \
+           "altitude_m = 30000" in run.message
+
+
+@pytest.mark.parametrize("rate, first", [(10.0, 0.3), (3.0, 500.0), (7.0, 100.0), (0.3, 100.0), (10.0, 0.7)])
+def test_samples_at_phase_boundaries_are_neither_lost_nor_repeated(rate, first):
+    phases = (f"- {{name: a, hold: {{}}, until: {{time_s: {first}}}}}\n"
+              "- {name: b, hold: {}, until: {time_s: 50}}\n")
+    _, run = fly(sim_text(STABLE_LEVEL, phases, f"output: {{sample_rate_hz: {rate}}}\n"))
+    dt = 1.0 / rate
+    end = first + 50.0
+    expected = np.arange(0, int(np.floor(end / dt + 1e-9)) + 1) * dt
+    assert run.time.size == expected.size
+    np.testing.assert_allclose(run.time, np.minimum(expected, end), rtol=0, atol=1e-9 * end)
+    assert np.all(np.diff(run.time) > 0.5 * dt)

@@ -83,3 +83,32 @@ def test_without_a_stable_designed_turn_allow_unstable_picks_among_feasible_trim
     else:
         assert trim.stable
     assert trim.feasible and trim.output("turn_radius") != 0.0
+
+
+def _fake_source(parameter):
+    from types import SimpleNamespace
+
+    p = np.asarray(parameter, float)
+    branch = SimpleNamespace(parameter=p, parameter_name="elevator", parameter_unit="rad",
+                             states=np.arange(p.size, dtype=float)[:, None] * np.ones((1, 8)),
+                             controls=np.zeros((p.size, 5)))
+    return SimpleNamespace(branch=branch, problem=SimpleNamespace(layout=SimpleNamespace(free_index=[0])))
+
+
+def test_a_pick_at_a_stored_branch_point_counts_that_passage_once():
+    from airship_cli.simulation.spec import Where
+    from airship_cli.simulation.trims import _at_parameter
+
+    where = Where("t.yaml", "initial.trim", 4)
+    monotone = _fake_source([0.0, 1.0, 2.0, 3.0])
+    u, lam = _at_parameter(monotone, 1.0, 0, where)
+    assert lam == 1.0 and u[0] == 1.0                       # the stored point itself
+    with pytest.raises(ScenarioError, match="passes elevator = 1 .* 1 time"):
+        _at_parameter(monotone, 1.0, 1, where)
+    folded = _fake_source([0.0, 1.0, 2.0, 1.0, 0.0])         # passes 1.0 twice, at points 1 and 3
+    assert [_at_parameter(folded, 1.0, k, where)[0][0] for k in (0, 1)] == [1.0, 3.0]
+    assert [_at_parameter(folded, 1.5, k, where)[0][0] for k in (0, 1)] == [1.5, 2.5]
+    with pytest.raises(ScenarioError, match="2 time"):
+        _at_parameter(folded, 1.0, 2, where)
+    with pytest.raises(ScenarioError, match="not on the branch"):
+        _at_parameter(folded, 5.0, 0, where)
