@@ -50,9 +50,9 @@ demo: $(STAMP_RUN)
 	$(BIN)/airship batch scenarios/sweeps/beta_envelope.yaml -o $(OUT)/beta_envelope --rerun -q
 	@for s in $(CONTINUATIONS) $(EXAMPLES) $(SIMULATIONS); do \
 	  [ -f $(OUT)/$$s.h5 ] || continue; \
-	  $(BIN)/airship plot $(OUT)/$$s.h5 -o $(OUT)/figures || exit 1; \
+	  $(BIN)/airship plot $(OUT)/$$s.h5 -o $(OUT)/figures --overwrite || exit 1; \
 	done
-	$(BIN)/airship plot $(OUT)/beta_envelope/summary.h5 --figure envelope -o $(OUT)/figures/beta_envelope.png
+	$(BIN)/airship plot $(OUT)/beta_envelope/summary.h5 --figure envelope -o $(OUT)/figures/beta_envelope.png --overwrite
 	@echo "results in $(OUT)/, figures in $(OUT)/figures/"
 
 ## The paper-reproduction report: docs/paper-reproduction.md, docs/figures/paper/, reference/reproduction.yaml.
@@ -66,7 +66,7 @@ batch: $(STAMP_RUN)
 
 ## Regenerate scenarios/expected.yaml from fresh runs (after a vehicle calibration or a scenario change).
 batch-expected: $(STAMP_RUN)
-	$(BIN)/airship batch $(BATCH_SCENARIOS) -o $(OUT)/batch --rerun --write-expected scenarios/expected.yaml
+	$(BIN)/airship batch $(BATCH_SCENARIOS) -o $(OUT)/batch --rerun --write-expected scenarios/expected.yaml --overwrite
 
 ## The whole test suite.
 test: $(STAMP_DEV)

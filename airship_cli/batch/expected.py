@@ -23,7 +23,7 @@ import yaml
 from airship_cli.batch.digest import TaskDigest
 from airship_cli.batch.simulation_kind import SimulationDigest
 from airship_cli.batch.tasks import CACHED, OK
-from airship_cli.errors import InputError
+from airship_cli.errors import InputError, RunError
 from airship_cli.results.atomic import atomic_path
 from airship_cli.units import dimension_of, display_unit
 
@@ -96,11 +96,15 @@ def expected_from_report(report) -> dict[str, Any]:
     return out
 
 
-def write_expected(entries: dict[str, Any], path: str | Path) -> Path:
-    """Write expected.yaml (atomically)."""
+def write_expected(entries: dict[str, Any], path: str | Path, overwrite: bool = False) -> Path:
+    """Write expected.yaml atomically; an existing file is replaced only with ``overwrite``
+    (:class:`~airship_cli.errors.OutputExistsError` otherwise)."""
     text = HEADER + yaml.safe_dump({"scenarios": entries}, sort_keys=False, allow_unicode=True, width=110)
-    with atomic_path(path, overwrite=True) as tmp:
-        tmp.write_text(text, encoding="utf-8")
+    try:
+        with atomic_path(path, overwrite) as tmp:
+            tmp.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise RunError(f"cannot write {path}: {exc.strerror or exc}") from None
     return Path(path)
 
 

@@ -141,6 +141,8 @@ def batch_command(
         "--check", help="Check the results against an expected-results file (scenarios/expected.yaml).")] = None,
     write_expected: Annotated[Path | None, typer.Option(
         "--write-expected", help="Write an expected-results file from this batch's results.")] = None,
+    overwrite: Annotated[bool, typer.Option(
+        "--overwrite", help="Replace an existing --write-expected file.")] = False,
     quiet: Annotated[bool, typer.Option("-q", "--quiet", help="Print only the final line.")] = False,
 ) -> None:
     """Run many scenarios (or every combination of a sweep) on Dask; write one HDF5 file per task and
@@ -149,8 +151,11 @@ def batch_command(
     from airship_cli.batch import plan_batch, run_batch
     from airship_cli.batch.expected import expected_from_report
     from airship_cli.batch.expected import write_expected as write_entries
+    from airship_cli.results.atomic import check_output
 
     console = out_console()
+    if write_expected is not None:  # a bad or existing target is told before the batch runs, not after
+        check_output(write_expected, overwrite)
     plan = plan_batch(list(inputs))
     target = output if output is not None else _default_output(list(inputs))
     show_bar = console.is_terminal and not quiet and not os.environ.get("CI")
@@ -162,7 +167,7 @@ def batch_command(
             console.print(envelope_table(report))
     n_mismatch = _check(console, report, check) if check is not None else 0
     if write_expected is not None:
-        written = write_entries(expected_from_report(report), write_expected)
+        written = write_entries(expected_from_report(report), write_expected, overwrite=overwrite)
         console.print(f"wrote {written} ({len(report.digests)} scenario(s))")
     counts = ", ".join(f"{report.count(s)} {s}" for s in ("ok", "cached", "failed", "not run") if report.count(s))
     console.print(f"{len(plan.tasks)} task(s): {counts}; wrote {report.summary_path} ({report.elapsed_s:.1f} s, "

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Annotated
 
@@ -45,8 +46,22 @@ def _folder(output: Path | None, count: int) -> Path:
     if folder.suffix.lstrip(".").lower() in FORMATS or folder.is_file():
         raise InputError(f"-o must be a folder for the default set ({count} figures); choose one figure "
                          "with --figure or --y to write a single file", source=str(folder))
-    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot create the output folder: {exc.strerror or exc}", source=str(folder)) from None
     return folder
+
+
+def _check_targets(targets: list[Path], overwrite: bool) -> None:
+    """Before any image is written: none exists unless --overwrite, and every folder takes new files."""
+    from airship_cli.results.atomic import check_output
+
+    for target in targets:
+        check_output(target, overwrite)
+        parent = target.parent if str(target.parent) else Path(".")
+        if not os.access(parent, os.W_OK | os.X_OK):
+            raise InputError("the output folder is not writable", source=str(parent))
 
 
 @app.command("plot")
@@ -65,6 +80,7 @@ def plot_command(
         "--branch", help="Plot only these branches/runs; repeatable.")] = None,
     fmt: Annotated[str | None, typer.Option(
         "--format", help="png, svg or pdf (default: the -o suffix, else png).")] = None,
+    overwrite: Annotated[bool, typer.Option("--overwrite", help="Replace existing images.")] = False,
 ) -> None:
     """Plot result files: the default figures for their content, or chosen quantities overlaid."""
     from airship_cli.plotting import default_figures, quantity_figure, save_figure
@@ -84,7 +100,7 @@ def plot_command(
     if names:
         fig = quantity_figure(loaded, x, names, labels, select)
         xname = x or ("time" if hasattr(loaded[0], "runs") else "parameter")
-        written = [save_figure(fig, _one_target(output, f"{prefix}_{'-'.join(names)}_vs_{xname}", fmt), fmt)]
+        jobs = [(fig, _one_target(output, f"{prefix}_{'-'.join(names)}_vs_{xname}", fmt))]
     else:
         figures = default_figures(loaded, labels, select)
         if not figures:
@@ -93,10 +109,10 @@ def plot_command(
             if figure not in figures:
                 raise InputError(f"unknown figure '{figure}'; this file gives: {', '.join(figures)}",
                                  key="--figure")
-            figures = {figure: figures[figure]}
-            written = [save_figure(figures[figure], _one_target(output, f"{prefix}_{figure}", fmt), fmt)]
+            jobs = [(figures[figure], _one_target(output, f"{prefix}_{figure}", fmt))]
         else:
             folder = _folder(output, len(figures))
-            written = [save_figure(f, folder / f"{prefix}_{key}.{fmt}", fmt) for key, f in figures.items()]
-    for path in written:
-        typer.echo(f"wrote {path}")
+            jobs = [(f, folder / f"{prefix}_{key}.{fmt}") for key, f in figures.items()]
+    _check_targets([target for _, target in jobs], overwrite)
+    for fig, target in jobs:
+        typer.echo(f"wrote {save_figure(fig, target, fmt, overwrite=overwrite)}")

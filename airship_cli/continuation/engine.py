@@ -139,10 +139,13 @@ def _step(ev: Evaluator, loc: Locator, prev: PointRecord, h: float, st: Continua
 def _special_point(loc: Locator, prev: PointRecord, cur: PointRecord, cand: Candidate,
                    index: int) -> tuple[float, PointRecord, SpecialPoint] | None:
     located = loc.locate(prev, cur, cand.test, cand.tau_a, cand.tau_b)
-    if located is None:  # the corrector failed on the first trial: report the bracket
+    failed = located is None
+    if failed:  # no trial could be solved: report the bracket end, unconverged
         located = Located(cur.X, cur.J, cur.t, math.inf, False, abs(float(cur.X[-1] - prev.X[-1])), 0)
+    if cand.kind == "BP":  # located.t comes from a (nearly) singular bordered matrix there
+        located = dataclasses.replace(located, t=_bracket_tangent(prev, cur, located.s))
     omega = period = l1 = None
-    if cand.kind == "H":
+    if cand.kind == "H" and not failed:  # ω and l1 at the bracket end would mean nothing
         extras = loc.hopf_extras(located, cand)
         if extras is None:
             return None
@@ -157,6 +160,45 @@ def _special_point(loc: Locator, prev: PointRecord, cur: PointRecord, cand: Cand
                       period=period, lyapunov=l1, tangent=located.t.copy(),
                       iterations=located.iterations)
     return located.s, rec, sp
+
+
+def _onto_bound(loc: Locator, prev: PointRecord, cur: PointRecord, bound: float) -> PointRecord:
+    """``cur``, which reached or crossed the parameter bound, moved onto it (or left beyond it when
+    the location fails)."""
+    lam = float(cur.X[-1])
+    if lam == bound:
+        return cur
+    located = loc.locate(prev, cur, lambda X, J, t: float(X[-1]) - bound, float(prev.X[-1]) - bound,
+                         lam - bound)
+    if located is None:
+        return cur
+    return loc.analyze(located.X, located.t, located.J, factor_bordered(located.J, prev.t), cur.step,
+                       cur.iterations)
+
+
+def _bracket_tangent(prev: PointRecord, cur: PointRecord, s: float) -> np.ndarray:
+    """The branch direction at a branch point located at arclength ``s`` (along prev.t) between
+    ``prev`` and ``cur``: their tangents interpolated there (the normalised sum when ``s`` is
+    unknown), oriented like both, as they turn by less than max_turn_angle.
+
+    At the BP itself [J; cᵀ] is singular for every c, so a tangent solved from it is arbitrary
+    in the two-dimensional null space of J; :func:`switch_branch` needs the current branch's."""
+    theta = s / float(prev.t @ (cur.X - prev.X))
+    theta = min(max(theta, 0.0), 1.0) if math.isfinite(theta) else 0.5
+    t = (1.0 - theta) * prev.t + theta * cur.t
+    return t / math.sqrt(float(t @ t))
+
+
+def _located_before(sp: SpecialPoint, found: list, tol: float) -> bool:
+    """True when the Hopf point ``sp`` repeats one already located in the same step: the same λ
+    and ω to within the location tolerance (two candidates that converged to one crossing)."""
+    if sp.kind != "H" or sp.frequency is None:
+        return False
+    lam, omega = sp.parameter, sp.frequency
+    tol_lam, tol_omega = 2.0 * tol * max(1.0, abs(lam)), 2.0 * tol * max(1.0, omega)
+    return any(other.kind == "H" and other.frequency is not None
+               and abs(other.parameter - lam) <= tol_lam and abs(other.frequency - omega) <= tol_omega
+               for _, _, other, _ in found)
 
 
 def _closes(prev: PointRecord, cur: PointRecord, X0: np.ndarray, t0: np.ndarray) -> bool:
@@ -232,19 +274,17 @@ def _run(ev: Evaluator, X: np.ndarray, t: np.ndarray, J: np.ndarray, st: Continu
             if not st.second_order_predictor:
                 cur.curvature = None
             lam = float(cur.X[-1])
-            if lam > hi or lam < lo:
-                bound = hi if lam > hi else lo
-                located = loc.locate(prev, cur, lambda X, J, t, b=bound: float(X[-1]) - b,
-                                     float(prev.X[-1]) - bound, lam - bound)
-                if located is not None:
-                    cur = loc.analyze(located.X, located.t, located.J,
-                                      factor_bordered(located.J, prev.t), cur.step, cur.iterations)
+            if lam >= hi or lam <= lo:
+                bound = hi if lam >= hi else lo
                 stop = StopReason.PARAMETER_MAX if bound == hi else StopReason.PARAMETER_MIN
                 message = f"reached {stop.value} = {bound:g}"
+                if float(prev.X[-1]) == bound:  # the start is on the bound and the branch leaves
+                    break
+                cur = _onto_bound(loc, prev, cur, bound)
             found = []
             for cand in loc.detect(prev, cur):
                 sp = _special_point(loc, prev, cur, cand, 0)
-                if sp is not None:
+                if sp is not None and not _located_before(sp[2], found, st.location_tol):
                     found.append((sp[0], sp[1], sp[2], cand))
             found.sort(key=lambda item: item[0])
             for _, rec, sp, cand in found:

@@ -3,7 +3,8 @@
 Every kind is located the same way: the branch between points a and b is parametrised by the
 arclength-like level s = t_aᵀ(X − X_a), each trial point is Newton-corrected on that hyperplane,
 and the Illinois (modified regula falsi) method drives the kind's test function to zero until
-successive iterates agree to ``location_tol`` in λ (relative to max(1, |λ|)) and in s.
+successive iterates, or the ends of the bracket, agree to ``location_tol`` in λ (relative to
+max(1, |λ|)) and in s. A trial the corrector cannot solve is retried nearer to solved points.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import numpy as np
 from scipy.linalg import lapack
 
 from . import testfunctions as tf
-from .newton import factor_bordered, tangent_from_factors
+from .newton import factor_bordered, residual_ratio, tangent_from_factors
 from .normal_form import first_lyapunov
 from .problem import Evaluator
 from .settings import ContinuationSettings, Event
@@ -28,7 +29,9 @@ _count_nonzero = np.count_nonzero
 class PointRecord:
     """A corrected point with what detection needs (engine-internal).
 
-    ``eig`` holds the eigenvalues as one complex array (``wr + i·wi``), built once.
+    ``eig`` holds the eigenvalues as one complex array (``wr + i·wi``), built once; ``hopf`` the
+    unstable complex ones (:data:`.testfunctions.UnstableSpectrum`, for the Hopf check), built
+    when first needed.
     """
 
     __slots__ = ("X", "t", "J", "factors", "wr", "wi", "eig", "nu", "fold", "bp", "hopf",
@@ -51,11 +54,30 @@ class PointRecord:
         return self.eig
 
 
+def _unstable(rec: PointRecord) -> tf.UnstableSpectrum:
+    """:func:`.testfunctions.unstable_spectrum` of the record, kept in ``rec.hopf`` (it ends two
+    steps)."""
+    rec.hopf = tf.unstable_spectrum(rec.eigenvalues, rec.nu)
+    return rec.hopf
+
+
 def _complex(wr: np.ndarray, wi: np.ndarray) -> np.ndarray:
     out = np.empty(wr.shape, dtype=complex)
     out.real = wr
     out.imag = wi
     return out
+
+
+def _trial(s0: float, f0: float, s1: float, f1: float, failed: float, n_failed: int) -> float:
+    """Next arclength of the location: the Illinois (regula falsi) point of the bracket; after
+    the solve failed at ``failed`` (``n_failed`` times in a row), the bracket's middle, then
+    halfway from the failed trial to the bracket end nearest to it."""
+    if n_failed == 0:
+        s = s1 - f1 * (s1 - s0) / (f1 - f0) if f1 != f0 else 0.5 * (s0 + s1)
+        return s if min(s0, s1) <= s <= max(s0, s1) and math.isfinite(s) else 0.5 * (s0 + s1)
+    if n_failed == 1:
+        return 0.5 * (s0 + s1)
+    return 0.5 * (failed + (s0 if abs(failed - s0) <= abs(failed - s1) else s1))
 
 
 @dataclass
@@ -117,22 +139,16 @@ class Locator:
             out.append(Candidate("LP", "LP", lambda X, J, t: float(t[-1]), a.fold, b.fold))
         if st.detect_branch_points and a.bp != b.bp:
             out.append(self._bp_candidate(a, b))
-        if st.detect_hopf and a.nu != b.nu and self._hopf_sign(a) != self._hopf_sign(b):
-            for mu_a, mu_b in tf.hopf_crossings(a.wr, a.wi, b.wr, b.wi):
-                out.append(self._hopf_candidate(mu_a, mu_b))
+        if st.detect_hopf and (a.nu or b.nu):  # a crossing has an unstable end (0 is stable)
+            if not tf.unstable_pairs_kept(a.hopf or _unstable(a), b.hopf or _unstable(b)):
+                up_a, up_b = tf.upper_eigenvalues(a.eigenvalues), tf.upper_eigenvalues(b.eigenvalues)
+                for mu_a, mu_b in tf.pair_crossings(up_a, up_b):
+                    out.append(self._hopf_candidate(mu_a, mu_b))
         for k, event in enumerate(self.events):
             ga, gb = a.events[k], b.events[k]
             if tf.changed_sign(ga, gb):
                 out.append(Candidate(event.kind, event.name, self._event_test(event), ga, gb, event))
         return out
-
-    @staticmethod
-    def _hopf_sign(rec: PointRecord) -> int:
-        """Sign of the bialternate-product determinant, computed only where the unstable count
-        changed (every Hopf crossing changes it by two)."""
-        if rec.hopf is None:
-            rec.hopf = tf.hopf_signature(rec.wr, rec.wi)
-        return rec.hopf[0]
 
     def _event_test(self, event: Event):
         return lambda X, J, t: self._event_value(event, X)
@@ -167,63 +183,85 @@ class Locator:
 
     # -- location ------------------------------------------------------------------------
     def solve_on_plane(self, c: np.ndarray, level: float, guess: np.ndarray):
-        """Newton for F(X) = 0, cᵀX = level; returns (X, J, t) at the solution or None."""
+        """Newton for F(X) = 0, cᵀX = level; returns (X, J, t) at the solution or None.
+
+        Near a branch point the plane cuts both branches at about the same point: there Newton
+        converges only linearly, or its step blows up on the nearly singular matrix. When it
+        fails, the iterate with the smallest residual is accepted if that residual is within
+        the tolerance (:meth:`_best_on_plane`).
+        """
         ev, st, N = self.ev, self.st, self.N
-        X = guess.copy()
+        X = guess
         g = np.empty(N + 1)
         w = ev.weights(X)
+        iterates = []
         for _ in range(st.newton_max_iter + 4):
             f = ev.f(X)
             g[:N] = f
             g[N] = float(c @ X) - level
             J = ev.jacobian(X, f)
+            iterates.append((X, f, J))
             factors = factor_bordered(J, c)
             ev.n_newton_iterations += 1
-            if factors is None:  # exactly singular (e.g. on a branch point): accept a solution
-                return (X, J, c.copy()) if float(np.abs(g).max()) <= st.newton_tol else None
+            if factors is None:  # exactly singular (e.g. on a branch point)
+                break
             dx, _ = _dgetrs(factors[0], factors[1], g)
-            X -= dx
+            X = X - dx
             nrm = float((np.abs(dx) * w).max())
             if not math.isfinite(nrm):
-                return None
+                break
             if nrm <= 0.1 * st.newton_tol:
                 J = ev.jacobian(X)
-                factors = factor_bordered(J, c)
-                if factors is None:
-                    return X, J, c.copy()
-                t, _ = tangent_from_factors(factors, self.e_last)
-                return X, J, t
-        return None
+                return X, J, self._plane_tangent(J, c)
+        return self._best_on_plane(iterates, c, level)
+
+    def _best_on_plane(self, iterates: list, c: np.ndarray, level: float):
+        """(X, J, t) of the iterate (X, F(X), J) with the smallest :func:`.newton.residual_ratio`
+        of [F; cᵀX − level] and [J; cᵀ], or None when even that is above the tolerance."""
+        ratios = [residual_ratio(np.append(f, float(c @ X) - level), np.vstack([J, c]), X, self.ev.scale)
+                  for X, f, J in iterates]
+        k = int(np.argmin(ratios))
+        if ratios[k] > self.st.newton_tol:
+            return None
+        X, _, J = iterates[k]
+        return X, J, self._plane_tangent(J, c)
+
+    def _plane_tangent(self, J: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Unit null vector of J with cᵀt > 0 (c itself where [J; cᵀ] is singular)."""
+        factors = factor_bordered(J, c)
+        return c.copy() if factors is None else tangent_from_factors(factors, self.e_last)[0]
 
     def locate(self, a: PointRecord, b: PointRecord, test, tau_a: float, tau_b: float) -> Located | None:
-        """Illinois iteration for test(X(s)) = 0 between a (s = 0) and b."""
+        """Illinois iteration for test(X(s)) = 0 between a (s = 0) and b.
+
+        A trial whose plane solve fails is retried at the middle of the bracket, and after more
+        failures ever closer to the bracket end nearest to it (a solved point), so the iteration
+        goes on from solved points. The precision is the smaller of the last change in λ and the
+        λ width of the bracket (0 where the test function vanishes exactly); None when no trial
+        was solved.
+        """
         st = self.st
         c = a.t
         base = float(c @ a.X)
         lo = [0.0, tau_a, a.X]
         hi = [float(c @ b.X) - base, tau_b, b.X]
         s_scale = max(1.0, float(np.max(np.abs(b.X))))
+        tol_s = st.location_tol * s_scale
         last_s, last_lam = None, None
-        side, result = 0, None
+        side, result, failed, n_failed = 0, None, 0.0, 0
         for it in range(1, st.location_max_iter + 1):
             (s0, f0, X0), (s1, f1, X1) = lo, hi
-            s = s1 - f1 * (s1 - s0) / (f1 - f0) if f1 != f0 else 0.5 * (s0 + s1)
-            if not min(s0, s1) <= s <= max(s0, s1) or not math.isfinite(s):
-                s = 0.5 * (s0 + s1)
+            s = _trial(s0, f0, s1, f1, failed, n_failed)
+            if n_failed and min(abs(s - s0), abs(s - s1)) <= tol_s:
+                break  # retried up to a bracket end
             frac = (s - s0) / (s1 - s0) if s1 != s0 else 0.0
             sol = self.solve_on_plane(c, base + s, X0 + frac * (X1 - X0))
             if sol is None:
-                break
+                failed, n_failed = s, n_failed + 1
+                continue
+            n_failed = 0
             X, J, t = sol
             f = float(test(X, J, t))
-            lam = float(X[-1])
-            precision = abs(lam - last_lam) if last_lam is not None else abs(float(X1[-1] - X0[-1]))
-            ds = abs(s - last_s) if last_s is not None else abs(s1 - s0)
-            tol_lam = st.location_tol * max(1.0, abs(lam))
-            done = f == 0.0 or (precision <= tol_lam and ds <= st.location_tol * s_scale)
-            result = Located(X, J, t, s, done, precision, it)
-            if done:
-                return result
             if (f < 0.0) == (f1 < 0.0):
                 hi = [s, f, X]
                 if side == 1:
@@ -234,6 +272,17 @@ class Locator:
                 if side == -1:
                     hi[1] *= 0.5
                 side = -1
+            lam = float(X[-1])
+            precision = abs(float(hi[2][-1] - lo[2][-1]))
+            ds = abs(hi[0] - lo[0])
+            if last_lam is not None:
+                precision, ds = min(precision, abs(lam - last_lam)), min(ds, abs(s - last_s))
+            if f == 0.0:
+                precision = ds = 0.0
+            done = precision <= st.location_tol * max(1.0, abs(lam)) and ds <= tol_s
+            result = Located(X, J, t, s, done, precision, it)
+            if done:
+                return result
             last_s, last_lam = s, lam
         return result
 

@@ -28,9 +28,22 @@ def _fail(ev: Evaluator, message: str, residual: float, iterations: int) -> Conv
     return ConvergenceError(message, residual_norm=float(residual), iterations=iterations)
 
 
+def residual_ratio(g: np.ndarray, A: np.ndarray, X: np.ndarray, scale: np.ndarray) -> float:
+    """max_i |g_i| / Σ_j |A_ij| (|X_j| + scale_j): the residual g of the system with Jacobian A at X
+    relative to the one a weighted error of 1 (in the norm max_j |ΔX_j| / (|X_j| + scale_j))
+    could leave to first order. At most ``tol``: X solves the system to within ``tol`` as far as
+    its residual can tell, also where A is singular in some direction (a fold, a branch point)."""
+    bound = np.abs(A) @ (np.abs(X) + scale)
+    return float(np.max(np.abs(g) / np.maximum(bound, 1e-300)))
+
+
 def newton_fixed_parameter(ev: Evaluator, X: np.ndarray, tol: float,
                            max_iter: int) -> tuple[np.ndarray, CorrectionInfo]:
-    """Newton on F(u, λ) = 0 in u at the fixed λ = X[-1], with a backtracking line search."""
+    """Newton on F(u, λ) = 0 in u at the fixed λ = X[-1], with a backtracking line search.
+
+    A guess whose residual is already within ``tol`` (:func:`residual_ratio` with [F_u F_λ]) is
+    returned at once (0 iterations), before F_u is factorised: it may be singular there, as at a
+    fold, where the point is still a regular start for pseudo-arclength continuation."""
     N = ev.N
     X = np.array(X, dtype=float)
     name = ev.problem.parameter_name
@@ -42,6 +55,9 @@ def newton_fixed_parameter(ev: Evaluator, X: np.ndarray, tol: float,
         if not math.isfinite(res):
             raise _fail(ev, f"the residual is not finite at {name} = {lam:.10g}", res, it - 1)
         J = ev.jacobian(X, f)
+        if it == 1 and residual_ratio(f, J, X, ev.scale) <= tol:
+            return X, CorrectionInfo(iterations=0, residual_norm=res,
+                                     n_function_evals=ev.n_function_evals - nfev0)
         lu, piv, info = _dgetrf(J[:, :N])
         if info > 0:
             raise _fail(ev, f"singular Jacobian in Newton at {name} = {lam:.10g} (residual norm "

@@ -37,9 +37,12 @@ class SpecialPoint:
     ``kind`` is ``"LP"`` (fold), ``"H"`` (Hopf), ``"BP"`` (branch point) or a user event's kind;
     ``name`` is the event's name or the kind. ``index`` is the index, in the branch arrays, of the
     last point before it: located special points are inserted into the branch, so the point itself
-    is at ``index + 1``. ``precision`` is |Δλ| of the last location step and ``converged`` says
+    is at ``index + 1``. ``precision`` is the smaller of |Δλ| of the last location step and the λ
+    width of the final bracket (0 where the test function vanished exactly) and ``converged`` says
     whether the location met ``location_tol``. ``frequency`` ω, ``period`` 2π/ω and ``lyapunov``
-    (first Lyapunov coefficient; < 0 supercritical, > 0 subcritical) are set at Hopf points only.
+    (first Lyapunov coefficient; < 0 supercritical, > 0 subcritical) are set at Hopf points only,
+    and only where the location could solve a point (else the Hopf point is unconverged, at the
+    bracket end).
     ``tangent`` is the branch tangent [du, dλ] there (used by :func:`switch_branch`).
     """
 

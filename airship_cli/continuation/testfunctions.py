@@ -6,12 +6,18 @@ Test functions (each changes sign at its special point):
 - branch point (BP): the determinant of the augmented Jacobian [F_u F_λ; tᵀ], whose sign we get
   from its LU factors;
 - Hopf (H): the bialternate-product determinant of A = ∂f/∂x, det(A ⊙ I) = ∏_{i<j} (μ_i + μ_j),
-  whose sign we get from the eigenvalues. It also vanishes at a neutral saddle (real μ, −μ), so a
-  sign change is confirmed only when a complex pair crossed the imaginary axis (matched between
-  the two points, see :func:`hopf_crossings`) and the unstable count changed.
+  whose sign we get from the eigenvalues. It also vanishes at a neutral saddle (real μ, −μ), and
+  two pairs crossing in one step leave its sign (and, in opposite directions, the unstable count)
+  unchanged, so Hopf points are detected by matching the complex eigenvalues of the two points
+  one to one and keeping the pairs whose real part changed sign (:func:`pair_crossings`).
+
+A real part exactly 0 counts as stable everywhere (as in the unstable count), so that a Hopf
+pair sitting exactly on the imaginary axis at a stored point is reported once.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from scipy.linalg import lapack
@@ -48,12 +54,13 @@ def hopf_signature(wr: np.ndarray, wi: np.ndarray) -> tuple[int, int]:
     """(sign of the bialternate-product determinant, number of unstable complex eigenvalues).
 
     For conjugate pairs α ± iω the factor is 2α; factors mixing two pairs or a pair and a real
-    eigenvalue are squared moduli (positive); pairs of real eigenvalues give r_i + r_j.
+    eigenvalue are squared moduli (positive); pairs of real eigenvalues give r_i + r_j. A pair
+    with α = 0 counts as stable (a negative factor), as in :func:`count_unstable`.
     """
     upper = wr[wi > 0.0]
     n_up = upper.size
     n_complex_unstable = 2 * np.count_nonzero(upper > 0.0)
-    negative = n_up - n_complex_unstable // 2 - np.count_nonzero(upper == 0.0)
+    negative = n_up - n_complex_unstable // 2
     if 2 * n_up < wr.size:
         real = wr[wi == 0.0]
         sums = real[:, None] + real
@@ -61,24 +68,94 @@ def hopf_signature(wr: np.ndarray, wi: np.ndarray) -> tuple[int, int]:
     return (-1 if negative % 2 else 1), int(n_complex_unstable)
 
 
-def hopf_crossings(wr_a, wi_a, wr_b, wi_b) -> list[tuple[complex, complex]]:
-    """Complex pairs that crossed the imaginary axis between two points.
+def upper_eigenvalues(eig: np.ndarray) -> list[complex]:
+    """The eigenvalues with ω > 0 (one of each complex pair), as Python complex, in their order."""
+    return [z for z in eig.tolist() if z.imag > 0.0]
 
-    Each eigenvalue with ω > 0 at ``b`` is matched to the nearest one with ω > 0 at ``a``; the
-    pairs whose real parts have opposite signs are returned as (μ_a, μ_b).
+
+def match_nearest(a: list[complex], b: list[complex]) -> list[tuple[int, int]]:
+    """One-to-one pairs (j, k) of a[j] and b[k], greedy on distance: the closest pair first, then
+    the closest of the others, and so on; what is left over on the longer side is unmatched.
+
+    When every b[k] has a different nearest a[j], that is the greedy matching (the closest pair
+    overall is mutually nearest, and removing it changes no other nearest), found in O(mn).
     """
-    ia, ib = np.flatnonzero(wi_a > 0.0), np.flatnonzero(wi_b > 0.0)
-    if ia.size == 0 or ib.size == 0:
-        return []
-    mu_a = wr_a[ia] + 1j * wi_a[ia]
-    mu_b = wr_b[ib] + 1j * wi_b[ib]
-    nearest = np.argmin(np.abs(mu_b[:, None] - mu_a[None, :]), axis=1)
-    out = []
-    for k, j in enumerate(nearest):
-        ra, rb = mu_a[j].real, mu_b[k].real
-        if (ra > 0.0) != (rb > 0.0):
-            out.append((complex(mu_a[j]), complex(mu_b[k])))
+    dist = [[abs(zb - za) for za in a] for zb in b]
+    nearest = [row.index(min(row)) for row in dist]
+    if len(set(nearest)) == len(nearest):
+        return [(j, k) for k, j in enumerate(nearest)]
+    order = sorted((d, j, k) for k, row in enumerate(dist) for j, d in enumerate(row))
+    used_a, used_b, out = set(), set(), []
+    for _, j, k in order:
+        if j not in used_a and k not in used_b:
+            used_a.add(j)
+            used_b.add(k)
+            out.append((j, k))
     return out
+
+
+def pair_crossings(up_a: list[complex], up_b: list[complex]) -> list[tuple[complex, complex]]:
+    """Complex pairs that crossed the imaginary axis between two points, as (μ_a, μ_b).
+
+    ``up_a`` and ``up_b`` are the eigenvalues with ω > 0 at the two points, matched one to one by
+    :func:`match_nearest`; the matched pairs whose real parts lie on different sides of zero
+    (zero counts as stable) are returned. A pair without a partner (a real pair turned complex
+    in the step) is not a crossing.
+    """
+    if not up_a or not up_b:
+        return []
+    return [(up_a[j], up_b[k]) for j, k in match_nearest(up_a, up_b)
+            if (up_a[j].real > 0.0) != (up_b[k].real > 0.0)]
+
+
+def hopf_crossings(wr_a, wi_a, wr_b, wi_b) -> list[tuple[complex, complex]]:
+    """:func:`pair_crossings` from the real and imaginary parts of the eigenvalues."""
+    return pair_crossings(upper_eigenvalues(wr_a + 1j * wi_a), upper_eigenvalues(wr_b + 1j * wi_b))
+
+
+UnstableSpectrum = tuple[list[complex], list[float]]
+"""The eigenvalues with ω > 0 and a positive real part at a point, by descending real part, and
+for each, half the smallest gap between its real part and those of its neighbours among all the
+eigenvalues with ω > 0 (a lower bound of half its distance to any other of them)."""
+
+
+def unstable_spectrum(eig: np.ndarray, n_unstable: int) -> UnstableSpectrum:
+    """:data:`UnstableSpectrum` of eigenvalues sorted by descending real part (:func:`eigen_sorted`),
+    of which the first ``n_unstable`` have a positive real part. (Plain loops: it runs at every
+    point of a branch with unstable eigenvalues.)"""
+    values = eig.tolist()
+    unstable = [z for z in values[:n_unstable] if z.imag > 0.0]
+    if not unstable:
+        return unstable, []
+    below = -math.inf  # real part of the first stable eigenvalue with ω > 0
+    for z in values[n_unstable:]:
+        if z.imag > 0.0:
+            below = z.real
+            break
+    half, gap_above = [], math.inf
+    for k, z in enumerate(unstable):
+        gap = z.real - (unstable[k + 1].real if k + 1 < len(unstable) else below)
+        half.append(0.5 * (gap if gap < gap_above else gap_above))
+        gap_above = gap
+    return unstable, half
+
+
+def unstable_pairs_kept(a: UnstableSpectrum, b: UnstableSpectrum) -> bool:
+    """True when :func:`pair_crossings` of the two points is provably empty, from their unstable
+    complex eigenvalues alone (O(k) where the matching is O(m²)).
+
+    It is when both points have as many, and each a[k] is closer to b[k] than the half gaps of
+    both: then a[k] and b[k] are each other's strictly nearest, every other distance from either
+    of them is longer, and the greedy matching pairs them. No unstable eigenvalue is then left
+    for a stable one (the others are stable at both points), so no pair crossed.
+    """
+    (ua, ha), (ub, hb) = a, b
+    if len(ua) != len(ub):
+        return False
+    for x, y, g, h in zip(ua, ub, ha, hb, strict=True):
+        if not abs(x - y) < (g if g < h else h):
+            return False
+    return True
 
 
 def tracked_real_part(wr: np.ndarray, wi: np.ndarray, reference: complex) -> tuple[float, complex]:

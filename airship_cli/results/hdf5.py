@@ -123,16 +123,45 @@ def _attr_text(obj, key: str, default: str = "") -> str:
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
+class _Corrupt(Exception):
+    """A result file's content contradicts its schema (turned into a ResultFileError by read_members)."""
+
+
+def _dataset(group: h5py.Group, key: str) -> h5py.Dataset:
+    obj = group[key]
+    if not isinstance(obj, h5py.Dataset):
+        raise _Corrupt(f"{obj.name} is a {type(obj).__name__.lower()}, expected a dataset")
+    return obj
+
+
 def _read_named(group: h5py.Group, key: str) -> tuple[np.ndarray, tuple[str, ...], tuple[str, ...]]:
-    ds = group[key]
-    return ds[()], _text_list(ds.attrs["names"]), _text_list(ds.attrs["units"])
+    ds = _dataset(group, key)
+    data, names, units = ds[()], _text_list(ds.attrs["names"]), _text_list(ds.attrs["units"])
+    width = 1 if np.ndim(data) == 1 else (np.shape(data)[1] if np.ndim(data) == 2 else None)
+    if width is None:
+        raise _Corrupt(f"{ds.name} has shape {np.shape(data)}, expected a table (rows, columns)")
+    if len(names) != width or len(units) != width:
+        raise _Corrupt(f"{ds.name} has {width} column(s) but {len(names)} names and {len(units)} units")
+    return data, names, units
+
+
+def _check_rows(group: h5py.Group, rows: int, columns: dict[str, np.ndarray]) -> None:
+    """Every column set of a branch or run has ``rows`` rows (the length of its parameter or time)."""
+    for key, data in columns.items():
+        if np.ndim(data) == 0 or np.shape(data)[0] != rows:
+            raise _Corrupt(f"{group.name}/{key} has shape {np.shape(data)}, expected {rows} row(s) "
+                           "like the other datasets of the group")
 
 
 def _read_special_points(group: h5py.Group) -> tuple[SpecialPointRecord, ...]:
     sp = group["special_points"]
-    count = sp["kind"].shape[0]
-    columns = {key: sp[key][()] for key in _SP_FIELDS}
-    states, controls, outputs = sp["states"][()], sp["controls"][()], sp["outputs"][()]
+    if not isinstance(sp, h5py.Group):
+        raise _Corrupt(f"{sp.name} is a dataset, expected a group")
+    kinds = _dataset(sp, "kind")
+    count = kinds.shape[0] if kinds.shape else 0
+    columns = {key: _dataset(sp, key)[()] for key in _SP_FIELDS}
+    states, controls, outputs = (_read_named(sp, key)[0] for key in ("states", "controls", "outputs"))
+    _check_rows(sp, count, {**columns, "states": states, "controls": controls, "outputs": outputs})
     points = []
     for i in range(count):
         values = {key: columns[key][i] for key in _SP_FIELDS}
@@ -148,23 +177,41 @@ def _read_special_points(group: h5py.Group) -> tuple[SpecialPointRecord, ...]:
 
 
 def read_branch(name: str, group: h5py.Group) -> TrimBranch:
+    if not isinstance(group, h5py.Group):
+        raise _Corrupt(f"{group.name} is a dataset, expected a group (one branch)")
     parameter, pnames, punits = _read_named(group, "parameter")
+    if np.ndim(parameter) != 1:
+        raise _Corrupt(f"{group.name}/parameter has shape {np.shape(parameter)}, expected one value per point")
     states, snames, sunits = _read_named(group, "states")
     controls, cnames, cunits = _read_named(group, "controls")
     outputs, onames, ounits = _read_named(group, "outputs")
+    rest = {key: _dataset(group, key)[()] for key in ("eigenvalues", "n_unstable", "stable", "feasible")}
+    _check_rows(group, len(parameter), {"states": states, "controls": controls, "outputs": outputs, **rest})
+    if np.ndim(rest["eigenvalues"]) != 2 or np.shape(rest["eigenvalues"])[1] != len(snames):
+        raise _Corrupt(f"{group.name}/eigenvalues has shape {np.shape(rest['eigenvalues'])}, expected "
+                       f"({len(parameter)}, {len(snames)})")
     return TrimBranch(
         name=name, parameter_name=pnames[0], parameter_unit=punits[0], parameter=parameter,
         state_names=snames, state_units=sunits, states=states,
         control_names=cnames, control_units=cunits, controls=controls,
         output_names=onames, output_units=ounits, outputs=outputs,
-        eigenvalues=group["eigenvalues"][()], n_unstable=group["n_unstable"][()],
-        stable=group["stable"][()], feasible=group["feasible"][()],
+        eigenvalues=rest["eigenvalues"], n_unstable=rest["n_unstable"],
+        stable=rest["stable"], feasible=rest["feasible"],
         special_points=_read_special_points(group), free=_text_list(group.attrs.get("free", [])),
         stop_reason=_attr_text(group, "stop_reason"), message=_attr_text(group, "message"),
         n_function_evals=int(group.attrs.get("n_function_evals", 0)),
         n_newton_iterations=int(group.attrs.get("n_newton_iterations", 0)),
         elapsed_s=float(group.attrs.get("elapsed_s", 0.0)),
     )
+
+
+def _version_number(value) -> int | None:
+    """The integer schema version of an attribute value (None when it is missing or not an integer)."""
+    if value is None or isinstance(value, (str, bytes)) or np.asarray(value).dtype.kind not in "iuf" \
+            or np.ndim(value) != 0:
+        return None  # text ("1", "abc"), booleans and arrays are not a schema version
+    number = float(value)
+    return int(number) if number.is_integer() else None
 
 
 def open_result(path: str | Path, kind: str | None = None) -> h5py.File:
@@ -177,10 +224,11 @@ def open_result(path: str | Path, kind: str | None = None) -> h5py.File:
     except OSError as exc:
         raise ResultFileError(f"not an HDF5 file: {exc}", source=str(path)) from None
     version = f.attrs.get("schema_version")
-    if version is None or int(version) != SCHEMA_VERSION:
+    if _version_number(version) != SCHEMA_VERSION:
         f.close()
+        shown = version.item() if isinstance(version, np.generic) else version
         raise ResultFileError(f"not an airship result file of schema version {SCHEMA_VERSION} "
-                              f"(found {version!r})", source=str(path))
+                              f"(found {shown!r})", source=str(path))
     if kind is not None and _attr_text(f, "kind") != kind:
         found = _attr_text(f, "kind")
         f.close()
@@ -192,15 +240,25 @@ def read_members(path: str | Path, kind: str, group_name: str, read_member) -> t
     """The file attributes every result kind shares, and ``/<group_name>/<name>`` read per member."""
     with open_result(path, kind) as f:
         try:
-            members = {name: read_member(name, group) for name, group in f[group_name].items()}
+            if group_name not in f:
+                raise KeyError(f"the /{group_name} group")
+            container = f[group_name]
+            if not isinstance(container, h5py.Group):
+                raise _Corrupt(f"/{group_name} is a dataset, expected a group")
+            members = {name: read_member(name, group) for name, group in container.items()}
+            header = dict(
+                scenario_name=_attr_text(f, "scenario_name"), scenario_text=_attr_text(f, "scenario_yaml"),
+                vehicle_text=_attr_text(f, "vehicle_yaml"), tool_version=_attr_text(f, "tool_version"),
+                created_utc=_attr_text(f, "created_utc"), warnings=_text_list(f.attrs.get("warnings", [])),
+                elapsed_s=float(f.attrs.get("elapsed_s", 0.0)),
+            )
         except KeyError as exc:
-            raise ResultFileError(f"incomplete result file: missing {exc}", source=str(path)) from None
-        header = dict(
-            scenario_name=_attr_text(f, "scenario_name"), scenario_text=_attr_text(f, "scenario_yaml"),
-            vehicle_text=_attr_text(f, "vehicle_yaml"), tool_version=_attr_text(f, "tool_version"),
-            created_utc=_attr_text(f, "created_utc"), warnings=_text_list(f.attrs.get("warnings", [])),
-            elapsed_s=float(f.attrs.get("elapsed_s", 0.0)),
-        )
+            missing = exc.args[0] if exc.args else exc
+            raise ResultFileError(f"incomplete result file: missing {missing}", source=str(path)) from None
+        except _Corrupt as exc:
+            raise ResultFileError(f"corrupt result file: {exc}", source=str(path)) from None
+        except (AttributeError, TypeError, ValueError, IndexError, OSError, RuntimeError) as exc:
+            raise ResultFileError(f"corrupt result file: {type(exc).__name__}: {exc}", source=str(path)) from None
     return header, members
 
 

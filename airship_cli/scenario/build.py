@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import math
+import warnings
 from pathlib import Path
 
+import numpy as np
+
 from airship_cli.errors import InputError, ScenarioError, VehicleError
-from airship_cli.scenario.callables import load_callable
+from airship_cli.scenario.callables import CheckedFunction, load_callable, where_text
 from airship_cli.scenario.names import AirshipNames, airship_names
 from airship_cli.scenario.scenario import (
     AirshipSystem,
@@ -125,6 +128,15 @@ def _common(spec: ScenarioSpec, doc: YamlDocument, parameter: Parameter, check: 
     )
 
 
+def _once(seen: dict[str, str], quantity: Quantity, path: KeyPath, what: str, check: _Checker) -> None:
+    """Refuse a quantity given twice in one mapping, in two units (``tilt_deg`` and ``tilt_rad``)."""
+    key = path[-1]
+    if quantity.name in seen:
+        raise check.fail(path, f"'{quantity.name}' is {what} twice: as '{seen[quantity.name]}' and as "
+                         f"'{key}'; keep one of them")
+    seen[quantity.name] = str(key)
+
+
 def _limits(spec: ScenarioSpec, known: dict[str, str], check: _Checker,
             defaults: dict[str, tuple[float, float]] | None = None,
             default_units: dict[str, str] | None = None) -> tuple[Limit, ...]:
@@ -133,9 +145,11 @@ def _limits(spec: ScenarioSpec, known: dict[str, str], check: _Checker,
         if name in known:
             unit = UNITS[(default_units or {}).get(name, "")]
             merged[name] = Limit(Quantity(name, known[name], unit), low, high)
+    given: dict[str, str] = {}  # overriding a vehicle default is fine; limiting twice in the file is not
     for key, (low, high) in spec.limits.items():
         path = ("limits", key)
         quantity = check.quantity(path, key, known, "quantity")
+        _once(given, quantity, path, "limited", check)
         lower = -math.inf if low is None else low * quantity.unit.to_si
         upper = math.inf if high is None else high * quantity.unit.to_si
         if not lower <= upper:
@@ -157,6 +171,31 @@ def _source_files(function) -> tuple[str, ...]:
     except TypeError:
         return ()
     return (path,) if path and Path(path).is_file() else ()
+
+
+def _check_model_output(function, reference: str, states: tuple[str, ...], start_states: dict[str, float],
+                        params: dict[str, float], check: _Checker) -> None:
+    """Call the model once at the start point: it must return one finite number per state.
+
+    An exception raised there is left to the run, which reports it (a RunError naming
+    model.function): a sweep's task whose model fails is a failed task, not invalid input."""
+    x0 = np.array([float(start_states.get(name, 0.0)) for name in states])
+    try:
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            out = function(x0.copy(), dict(params))
+    except KeyboardInterrupt:
+        raise
+    except BaseException:  # noqa: BLE001 - reported by the run, with the same words (see CheckedFunction)
+        return
+    arr, problem = CheckedFunction.checked(out, x0)
+    hint = ""
+    if not problem and not np.all(np.isfinite(arr)):
+        problem = f"returned non-finite values {np.array2string(np.real(arr), precision=4)}"
+        hint = "; give a start point where the model is defined (start.states)"
+    if problem:
+        raise check.fail(("model", "function"),
+                         f"'{reference}' {problem} at the start point ({where_text(x0, params)}){hint}")
 
 
 def _generic_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, base: Path) -> Scenario:
@@ -187,11 +226,14 @@ def _generic_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, ba
                 raise check.fail(("start", "states", key),
                                  f"unknown state '{key}'; expected one of: {', '.join(model.states)}")
             start_states[key] = value
-    system = GenericSystem(function=function, function_ref=model.function, state_names=tuple(model.states),
-                           parameters=dict(model.parameters), batched=model.batched,
-                           input_files=_source_files(function))
-    return _check_stop_at(Scenario(system=system, limits=_limits(spec, states, check),
-                                   start_states=start_states, **_common(spec, doc, parameter, check)), check)
+    system = GenericSystem(function=CheckedFunction(function, model.function), function_ref=model.function,
+                           state_names=tuple(model.states), parameters=dict(model.parameters),
+                           batched=model.batched, input_files=_source_files(function))
+    scenario = _check_stop_at(Scenario(system=system, limits=_limits(spec, states, check),
+                                       start_states=start_states, **_common(spec, doc, parameter, check)), check)
+    _check_model_output(function, model.function, tuple(model.states), start_states,
+                        {**model.parameters, pname: spec.continuation.start}, check)
+    return scenario
 
 
 # ---------------------------------------------------------------------------------------------
@@ -242,6 +284,8 @@ def _airship_parameter(spec: ScenarioSpec, names: AirshipNames, check: _Checker)
     if parsed is not None:
         name, unit = parsed
         kind = "control" if name in names.controls else name
+        if kind == "altitude":
+            _check_altitudes(("continuation", "range"), key, tuple(spec.continuation.range), unit.to_si, check)
         return _parameter(spec, Quantity(name, sweepable[name], unit), kind, check)
     parsed = split_key(key, constrained)
     if parsed is not None:
@@ -255,11 +299,14 @@ def _airship_constraints(spec: ScenarioSpec, names: AirshipNames, parameter: Par
                          check: _Checker) -> tuple[Constraint, ...]:
     known = {**names.states, **names.outputs}
     out: dict[str, Constraint] = {}
+    keys: dict[str, str] = {}
     for key, value in spec.constraints.items():
         path = ("constraints", key)
         quantity = check.quantity(path, key, known, "constrained quantity")
-        if quantity.name in out or (parameter.kind == "constraint" and quantity.name == parameter.name):
-            raise check.fail(path, f"'{quantity.name}' is constrained twice")
+        if parameter.kind == "constraint" and quantity.name == parameter.name:
+            raise check.fail(path, f"'{quantity.name}' is constrained twice: as '{key}' and as the "
+                             f"continuation parameter '{parameter.quantity.key}'")
+        _once(keys, quantity, path, "constrained", check)
         out[quantity.name] = Constraint(quantity, value * quantity.unit.to_si)
     return tuple(out.values())
 
@@ -290,13 +337,28 @@ def _airship_free(spec: ScenarioSpec, names: AirshipNames, parameter: Parameter,
 def _airship_fixed(spec: ScenarioSpec, names: AirshipNames, parameter: Parameter,
                    check: _Checker) -> dict[str, float]:
     fixed: dict[str, float] = {}
+    keys: dict[str, str] = {}
     for key, value in spec.condition.controls.items():
         path = ("condition", "controls", key)
         quantity = check.quantity(path, key, names.controls, "control")
         if parameter.kind == "control" and quantity.name == parameter.name:
             raise check.fail(path, f"'{quantity.name}' is the continuation parameter and cannot be fixed")
+        _once(keys, quantity, path, "fixed", check)
         fixed[quantity.name] = value * quantity.unit.to_si
     return fixed
+
+
+def _check_altitudes(path: KeyPath, key: str, values, factor: float, check: _Checker) -> None:
+    """Altitudes (in the unit of ``key``, ``factor`` to m) must lie in the atmosphere model's range."""
+    from airship_cli.model.atmosphere import MAX_ALTITUDE_M, MIN_ALTITUDE_M
+
+    if all(MIN_ALTITUDE_M <= v * factor <= MAX_ALTITUDE_M for v in values):
+        return
+    unit = key.rpartition("_")[2]
+    given = (f"{key} = {values[0]:g} lies outside" if len(values) == 1
+             else f"the range [{', '.join(f'{v:g}' for v in values)}] of {key} leaves")
+    raise check.fail(path, f"{given} the standard atmosphere: expected {MIN_ALTITUDE_M / factor:g} "
+                     f"to {MAX_ALTITUDE_M / factor:g} {unit}")
 
 
 def _airship_density(spec: ScenarioSpec, parameter: Parameter, check: _Checker) -> float | None:
@@ -316,10 +378,9 @@ def _airship_density(spec: ScenarioSpec, parameter: Parameter, check: _Checker) 
     key, value = next(iter(given.items()))
     if key == "density_kgpm3":
         return float(value)
-    altitude = value * (1000.0 if key == "altitude_km" else 1.0)
-    if not -5000.0 <= altitude <= 86000.0:
-        raise check.fail(("condition", key), "altitude outside the standard atmosphere (-5 km to 86 km)")
-    return float(density_from_altitude(altitude))
+    factor = 1000.0 if key == "altitude_km" else 1.0
+    _check_altitudes(("condition", key), key, (value,), factor, check)
+    return float(density_from_altitude(value * factor))
 
 
 def _airship_start(spec: ScenarioSpec, names: AirshipNames, free: tuple[str, ...],
@@ -328,12 +389,17 @@ def _airship_start(spec: ScenarioSpec, names: AirshipNames, free: tuple[str, ...
     controls: dict[str, float] = {}
     if spec.start is None:
         return states, controls
+    seen: dict[str, str] = {}
     for key, value in spec.start.states.items():
-        quantity = check.quantity(("start", "states", key), key, names.states, "state")
+        path = ("start", "states", key)
+        quantity = check.quantity(path, key, names.states, "state")
+        _once(seen, quantity, path, "given a start value", check)
         states[quantity.name] = value * quantity.unit.to_si
+    seen = {}
     for key, value in spec.start.controls.items():
         path = ("start", "controls", key)
         quantity = check.quantity(path, key, names.controls, "control")
+        _once(seen, quantity, path, "given a start value", check)
         if quantity.name not in free:
             raise check.fail(path, f"'{quantity.name}' is not freed; a start guess is for freed controls "
                              f"({', '.join(free) or 'none'})")

@@ -1,4 +1,5 @@
-"""Loading a user's model function from ``module:function`` or ``path/to/file.py:function``."""
+"""Loading a user's model function from ``module:function`` or ``path/to/file.py:function``,
+and calling it with checks, so that a failure inside user code names ``model.function``."""
 
 from __future__ import annotations
 
@@ -8,6 +9,10 @@ import importlib.util
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
+
+import numpy as np
+
+from airship_cli.errors import RunError
 
 
 def load_callable(reference: str, base_dir: Path) -> Callable[..., Any]:
@@ -20,12 +25,22 @@ def load_callable(reference: str, base_dir: Path) -> Callable[..., Any]:
     else:
         try:
             module = importlib.import_module(target)
-        except Exception as exc:  # any import-time failure of user code
-            raise ValueError(f"cannot import module {target!r}: {exc}") from None
+        except KeyboardInterrupt:
+            raise
+        except BaseException as exc:  # any import-time failure of user code, sys.exit() included
+            raise ValueError(f"cannot import module {target!r}: {failure_text(exc)}") from None
     function = getattr(module, attr, None)
     if not callable(function):
         raise ValueError(f"{target!r} has no callable named {attr!r}")
     return function
+
+
+def failure_text(exc: BaseException) -> str:
+    """What a piece of user code did wrong, in words (``it called sys.exit(3)``, ``RuntimeError: boom``)."""
+    if isinstance(exc, SystemExit):
+        return f"it called sys.exit({exc.code!r})" if exc.code is not None else "it called sys.exit()"
+    text = str(exc)
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
 
 
 def _module_from_file(path: Path) -> Any:
@@ -38,6 +53,76 @@ def _module_from_file(path: Path) -> Any:
     module = importlib.util.module_from_spec(spec)
     try:
         spec.loader.exec_module(module)
-    except Exception as exc:  # any failure of user code at import time
-        raise ValueError(f"cannot import {path}: {exc}") from None
+    except KeyboardInterrupt:
+        raise
+    except BaseException as exc:  # any failure of user code at import time, sys.exit() included
+        raise ValueError(f"cannot import {path}: {failure_text(exc)}") from None
     return module
+
+
+class ModelFunctionError(RunError):
+    """The user's model function raised, or returned something that is not dx/dt of the right shape."""
+
+
+def where_text(x: Any, params: dict[str, Any], limit: int = 6) -> str:
+    """``x = [2, 0, 0], rho = 2`` for a message (batched arrays are told by their shape)."""
+    arr = np.asarray(x)
+    if arr.ndim == 1 and arr.size <= limit and np.issubdtype(arr.dtype, np.number):
+        xs = "[" + ", ".join(f"{v:.6g}" for v in np.real(arr)) + "]"
+    else:
+        xs = f"an array of shape {arr.shape}"
+    parts = [f"x = {xs}"]
+    for key, value in list(params.items())[:limit]:
+        v = np.asarray(value)
+        parts.append(f"{key} = {float(np.real(v)):.6g}" if v.ndim == 0 and np.issubdtype(v.dtype, np.number)
+                     else f"{key} = an array of shape {v.shape}")
+    return ", ".join(parts)
+
+
+class CheckedFunction:
+    """``f(x, params)`` of a generic model, called through checks.
+
+    An exception raised inside the function (``sys.exit()`` included), or a result that is not a
+    numeric array of the shape of ``x``, becomes a :class:`ModelFunctionError` naming
+    ``model.function`` and where it was evaluated. KeyboardInterrupt passes through.
+    """
+
+    def __init__(self, function: Callable[..., Any], reference: str) -> None:
+        self.function = function
+        self.reference = reference
+        self.__doc__ = getattr(function, "__doc__", None)
+
+    def __repr__(self) -> str:
+        return f"CheckedFunction({self.reference!r})"
+
+    def __call__(self, x: Any, params: dict[str, Any]) -> np.ndarray:
+        try:
+            out = self.function(x, params)
+        except KeyboardInterrupt:
+            raise
+        except BaseException as exc:  # user code: report it as the model's failure, not as ours
+            what = failure_text(exc).removeprefix("it ") if isinstance(exc, SystemExit) else \
+                f"raised {failure_text(exc)}"
+            raise self._fail(what, x, params) from exc
+        arr, problem = self.checked(out, x)
+        if problem:
+            raise self._fail(problem, x, params)
+        return arr
+
+    def _fail(self, what: str, x: Any, params: dict[str, Any]) -> ModelFunctionError:
+        return ModelFunctionError(f"model.function '{self.reference}' {what} (at {where_text(x, params)})")
+
+    @staticmethod
+    def checked(out: Any, x: Any) -> tuple[np.ndarray, str]:
+        """The result as an array, and what is wrong with it ("" when it is a numeric array shaped like x)."""
+        expected = np.shape(x)
+        try:
+            arr = np.asarray(out)
+        except Exception:  # noqa: BLE001 - a result numpy cannot even look at (ragged lists ...)
+            arr = np.asarray(None, dtype=object)
+        if not np.issubdtype(arr.dtype, np.number):
+            got = "None" if out is None else f"a {type(out).__name__} of {arr.dtype}"
+            return arr, f"returned {got}, expected an array of numbers of shape {expected}"
+        if arr.shape != expected:
+            return arr, f"returned shape {arr.shape}, expected {expected} (one derivative per state)"
+        return arr, ""

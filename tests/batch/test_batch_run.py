@@ -49,7 +49,9 @@ def test_a_task_that_raises_is_reported_and_the_others_finish(tmp_path, schedule
     report = run_batch(plan, tmp_path / "out", scheduler=scheduler)
     assert statuses(report) == [OK, FAILED, OK]
     failed = report.outcomes[1]
-    assert "RuntimeError: boom: negative sigma" in failed.error and failed.error_type == "RuntimeError"
+    # the user's exception, named with the model function and where it was evaluated
+    assert "'boom.py:lorenz_or_boom' raised RuntimeError: boom: negative sigma" in failed.error
+    assert failed.error_type == "ModelFunctionError"
     assert not (tmp_path / "out" / f"{failed.name}.h5").exists()
     summary = read_summary(report.summary_path)
     assert summary.attrs["n_failed"] == 1 and "boom" in summary.tasks["error"][1]
