@@ -25,7 +25,7 @@ rows:
   quantity: p_degps
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: level_hopf
@@ -39,14 +39,14 @@ rows:
   quantity: r_degps
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: level_hopf
   quantity: phi_deg
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: level_hopf
@@ -88,14 +88,14 @@ rows:
   quantity: V_mps
   role: held_out
   paper: 16.5822
-  ours: 16.410389391
+  ours: 16.410389178
   tolerance: 0.82911
   met: true
 - item: turn_hopf
   quantity: alpha_deg
   role: held_out
   paper: -1.6291
-  ours: -1.586786543
+  ours: -1.586786542
   tolerance: 0.5
   met: true
 - item: turn_hopf
@@ -116,35 +116,35 @@ rows:
   quantity: q_degps
   role: held_out
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.01
   met: true
 - item: turn_hopf
   quantity: r_degps
   role: held_out
   paper: 1.1248
-  ours: 1.318874462
+  ours: 1.318874445
   tolerance: 0.056240000000000005
   met: false
 - item: turn_hopf
   quantity: phi_deg
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: turn_hopf
   quantity: theta_deg
   role: held_out
   paper: -1.6291
-  ours: -1.586786543
+  ours: -1.586786542
   tolerance: 0.5
   met: true
 - item: turn_hopf
   quantity: throttle
   role: held_out
   paper: 1.2253
-  ours: 1.34205048
+  ours: 1.342050445
   tolerance: 0.06126500000000001
   met: false
 - item: turn_hopf
@@ -158,7 +158,7 @@ rows:
   quantity: rudder_deg
   role: held_out
   paper: -19.5993
-  ours: -27.719160529
+  ours: -27.719160531
   tolerance: 0.5
   met: false
 - item: turn_hopf
@@ -193,21 +193,21 @@ rows:
   quantity: p_degps
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: climb_hopf
   quantity: q_degps
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: climb_hopf
   quantity: r_degps
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.01
   met: true
 - item: climb_hopf
@@ -249,14 +249,14 @@ rows:
   quantity: aileron_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: climb_hopf
   quantity: rudder_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: climb_hopf
@@ -382,14 +382,14 @@ rows:
   quantity: beta_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: level_cruise
   quantity: p_degps
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: level_cruise
@@ -403,14 +403,14 @@ rows:
   quantity: r_degps
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: level_cruise
   quantity: phi_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: level_cruise
@@ -431,14 +431,14 @@ rows:
   quantity: aileron_deg
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.5
   met: true
 - item: level_cruise
   quantity: rudder_deg
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.5
   met: true
 - item: level_cruise
@@ -494,7 +494,7 @@ rows:
   quantity: phi_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: turn_tight
@@ -550,14 +550,14 @@ rows:
   quantity: throttle
   role: held_out
   paper: 0.23
-  ours: 0.267860474
+  ours: 0.267446601
   tolerance: 0.011500000000000002
   met: false
 - item: min_time_level
   quantity: elevator_deg
   role: held_out
   paper: 1.05
-  ours: 0.783455365
+  ours: 0.784715416
   tolerance: 0.5
   met: true
 - item: level_stability
@@ -669,7 +669,7 @@ rows:
   quantity: turn_radius_m
   role: held_out
   paper: 740.0
-  ours: 728.642344787
+  ours: 728.642259095
   tolerance: 37.0
   met: true
 - item: simulated_turn_radius
@@ -683,6 +683,6 @@ rows:
   quantity: lateral_excursion_m (max)
   role: held_out
   paper: 5000.0
-  ours: 2988.952880592
+  ours: 2988.952918195
   tolerance: 0.0
   met: true

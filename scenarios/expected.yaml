@@ -51,12 +51,12 @@ scenarios:
       at: 0.149038
     designed_points:
     - criterion: minimum throttle
-      at: 0.149038
+      at: 0.149972
       value: 1.0
       unit: '-'
     - criterion: maximum airspeed
-      at: 0.149038
-      value: 16.9628
+      at: 0.149972
+      value: 16.9275
       unit: m/s
   ascend_speed:
     parameter: density
@@ -99,12 +99,12 @@ scenarios:
       at: 0.0900818
     designed_points:
     - criterion: minimum throttle
-      at: 0.0900818
+      at: 0.0902823
       value: 0.5
       unit: '-'
     - criterion: maximum airspeed
-      at: 0.0900818
-      value: 17.0103
+      at: 0.0902823
+      value: 16.9979
       unit: m/s
     - criterion: minimum turn radius
       at: 1.2256
@@ -194,8 +194,8 @@ scenarios:
       value: 0.133114
       unit: '-'
     - criterion: maximum airspeed
-      at: 0.783455
-      value: 17.3463
+      at: 0.784715
+      value: 17.3329
       unit: m/s
   brusselator:
     parameter: B
