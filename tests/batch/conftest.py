@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import textwrap
 from pathlib import Path
 
@@ -40,9 +41,15 @@ def scheduler():
 
     from airship_cli.batch.runner import QUIET_SCHEDULER
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None,
-                      scheduler_kwargs=QUIET_SCHEDULER) as cluster:
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None,
+                           scheduler_kwargs=QUIET_SCHEDULER)
+    try:
         yield cluster.scheduler_address
+    finally:
+        # closing an in-process cluster at the end of a long session can hang in distributed's
+        # event loop (seen on CI): bound it; the process exits right after anyway
+        with contextlib.suppress(Exception):
+            cluster.close(timeout=10)
 
 
 def write_sweep(folder: Path, vary: str, function: str = "boom.py:lorenz_or_boom") -> Path:
