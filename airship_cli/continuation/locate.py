@@ -139,7 +139,7 @@ class Locator:
             out.append(Candidate("LP", "LP", lambda X, J, t: float(t[-1]), a.fold, b.fold))
         if st.detect_branch_points and a.bp != b.bp:
             out.append(self._bp_candidate(a, b))
-        if st.detect_hopf and (a.nu or b.nu):  # a crossing has an unstable end (0 is stable)
+        if st.detect_hopf and (a.nu > 1 or b.nu > 1):  # a crossing has an unstable pair at an end
             if not tf.unstable_pairs_kept(a.hopf or _unstable(a), b.hopf or _unstable(b)):
                 up_a, up_b = tf.upper_eigenvalues(a.eigenvalues), tf.upper_eigenvalues(b.eigenvalues)
                 for mu_a, mu_b in tf.pair_crossings(up_a, up_b):

@@ -121,17 +121,25 @@ eigenvalues with ω > 0 (a lower bound of half its distance to any other of them
 
 def unstable_spectrum(eig: np.ndarray, n_unstable: int) -> UnstableSpectrum:
     """:data:`UnstableSpectrum` of eigenvalues sorted by descending real part (:func:`eigen_sorted`),
-    of which the first ``n_unstable`` have a positive real part. (Plain loops: it runs at every
-    point of a branch with unstable eigenvalues.)"""
+    of which the first ``n_unstable`` have a positive real part. (Kept lean, with shortcuts for a
+    single unstable pair: it runs at every point of a branch with unstable eigenvalues.)"""
     values = eig.tolist()
-    unstable = [z for z in values[:n_unstable] if z.imag > 0.0]
-    if not unstable:
-        return unstable, []
+    if n_unstable == 2 and values[0].imag > 0.0:
+        unstable = [values[0]]
+    else:
+        unstable = [z for z in values[:n_unstable] if z.imag > 0.0]
+        if not unstable:
+            return unstable, []
     below = -math.inf  # real part of the first stable eigenvalue with ω > 0
-    for z in values[n_unstable:]:
-        if z.imag > 0.0:
-            below = z.real
-            break
+    if n_unstable < len(values) and values[n_unstable].imag > 0.0:
+        below = values[n_unstable].real
+    else:
+        for z in values[n_unstable:]:
+            if z.imag > 0.0:
+                below = z.real
+                break
+    if len(unstable) == 1:
+        return unstable, [0.5 * (unstable[0].real - below)]
     half, gap_above = [], math.inf
     for k, z in enumerate(unstable):
         gap = z.real - (unstable[k + 1].real if k + 1 < len(unstable) else below)
@@ -152,6 +160,9 @@ def unstable_pairs_kept(a: UnstableSpectrum, b: UnstableSpectrum) -> bool:
     (ua, ha), (ub, hb) = a, b
     if len(ua) != len(ub):
         return False
+    if len(ua) == 1:  # the usual case, without the loop
+        g, h = ha[0], hb[0]
+        return abs(ua[0] - ub[0]) < (g if g < h else h)
     for x, y, g, h in zip(ua, ub, ha, hb, strict=True):
         if not abs(x - y) < (g if g < h else h):
             return False

@@ -245,7 +245,11 @@ def read_members(path: str | Path, kind: str, group_name: str, read_member) -> t
             container = f[group_name]
             if not isinstance(container, h5py.Group):
                 raise _Corrupt(f"/{group_name} is a dataset, expected a group")
-            members = {name: read_member(name, group) for name, group in container.items()}
+            # names first: h5py's items() generator holds h5py's global lock while suspended, and one
+            # abandoned by a failing read_member releases it (or not) whenever it is collected, on
+            # whatever thread that is: a corrupt file could then hang another thread's h5py call
+            names = list(container.keys())
+            members = {name: read_member(name, container[name]) for name in names}
             header = dict(
                 scenario_name=_attr_text(f, "scenario_name"), scenario_text=_attr_text(f, "scenario_yaml"),
                 vehicle_text=_attr_text(f, "vehicle_yaml"), tool_version=_attr_text(f, "tool_version"),

@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from airship_cli.continuation import (
     ContinuationSettings,
@@ -84,11 +86,36 @@ def test_hopf_crossings_match_eigenvalues_one_to_one():
     wr_a, wi_a = np.array([0.76, 0.24, -0.05, -0.05]), np.array([0.0, 0.0, 1.0, -1.0])
     wr_b, wi_b = np.array([0.5, 0.5, 0.05, 0.05]), np.array([0.17, -0.17, 1.0, -1.0])
     assert tf.hopf_crossings(wr_a, wi_a, wr_b, wi_b) == [(-0.05 + 1j, 0.05 + 1j)]
+    a, b = wr_a + 1j * wi_a, wr_b + 1j * wi_b
+    assert not tf.unstable_pairs_kept(tf.unstable_spectrum(a, 2), tf.unstable_spectrum(b, 4))
     # two pairs crossing in opposite directions, matched by distance
     wr_a, wi_a = np.array([0.01, 0.01, -0.01, -0.01]), np.array([1.0, -1.0, 2.0, -2.0])
     wr_b, wi_b = np.array([0.01, 0.01, -0.01, -0.01]), np.array([2.0, -2.0, 1.0, -1.0])
     assert sorted(tf.hopf_crossings(wr_a, wi_a, wr_b, wi_b), key=lambda p: p[0].imag) == [
         (0.01 + 1j, -0.01 + 1j), (-0.01 + 2j, 0.01 + 2j)]
+    a, b = wr_a + 1j * wi_a, wr_b + 1j * wi_b  # one unstable pair at both: the shortcut must refuse
+    assert not tf.unstable_pairs_kept(tf.unstable_spectrum(a, 2), tf.unstable_spectrum(b, 2))
+
+
+def sorted_spectrum(pairs, reals) -> np.ndarray:
+    """Eigenvalues as eigen_sorted gives them: by descending real part, +ω before −ω."""
+    eig = np.array([z for p in pairs for z in (p, np.conj(p))] + list(reals), dtype=complex)
+    return eig[np.argsort(-eig.real, kind="stable")]
+
+
+@settings(max_examples=300, deadline=None)
+@given(pairs=st.lists(st.complex_numbers(max_magnitude=2.0), min_size=1, max_size=6),
+       reals=st.lists(st.floats(-2.0, 2.0), max_size=3), scale=st.floats(1e-4, 1.0),
+       seed=st.integers(0, 2 ** 32 - 1))
+def test_the_unstable_pair_shortcut_never_hides_a_crossing(pairs, reals, scale, seed):
+    pairs = [complex(p.real, abs(p.imag) + 0.05) for p in pairs]
+    rng = np.random.default_rng(seed)
+    moved = [p + scale * complex(*rng.standard_normal(2)) for p in pairs]
+    moved = [complex(p.real, abs(p.imag) + 1e-3) for p in moved]
+    a, b = sorted_spectrum(pairs, reals), sorted_spectrum(moved, reals)
+    spec_a, spec_b = (tf.unstable_spectrum(e, int(np.count_nonzero(e.real > 0.0))) for e in (a, b))
+    if tf.unstable_pairs_kept(spec_a, spec_b):
+        assert tf.pair_crossings(tf.upper_eigenvalues(a), tf.upper_eigenvalues(b)) == []
 
 
 def test_a_hopf_located_twice_in_one_step_is_reported_once(monkeypatch):
@@ -166,10 +193,10 @@ def transcritical() -> Problem:
     return Problem(residual=lambda u, lam: np.array([lam * u[0] - u[0] ** 2]), n_unknowns=1)
 
 
-START_POINTS = [float(x) for x in np.linspace(-1.0, -0.3, 15)]
+START_POINTS = [round(float(x), 2) for x in np.linspace(-1.0, -0.3, 15)]
 
 
-@pytest.mark.parametrize("x0", START_POINTS[:-1])
+@pytest.mark.parametrize("x0", START_POINTS)
 def test_switching_at_a_transcritical_point_gives_the_trivial_branch(x0):
     problem = transcritical()
     branch = continue_branch(problem, [x0], x0, ContinuationSettings(parameter_max=1.0))

@@ -131,3 +131,24 @@ def test_intact_files_of_both_kinds_still_read(tmp_path):
     sim = tmp_path / "sim.h5"
     write_simulation(syn.simulation([syn.helix_run()]), sim)
     assert read_any(sim).runs["run"].states.shape == (301, 12)
+
+
+def test_a_failed_read_does_not_leave_h5py_locked_for_other_threads(tmp_path):
+    import threading
+
+    path = tmp_path / "two.h5"
+    write_result(syn.continuation([syn.airship_branch("a"), syn.airship_branch("b")], "two"), path)
+    with h5py.File(path, "r+") as f:
+        _replace(f, "branches/a/states", np.zeros((3, 8)))  # the first branch read fails
+    with pytest.raises(ResultFileError) as info:   # keeps the error and its traceback alive, as a caller may
+        read_result(path)
+    assert "branches/a/states" in info.value.message
+    done = threading.Event()
+
+    def other_thread():
+        with h5py.File(path, "r") as f:
+            f.attrs.get("kind")
+        done.set()
+
+    threading.Thread(target=other_thread, daemon=True).start()
+    assert done.wait(10), "h5py's global lock is still held by the failed read"
