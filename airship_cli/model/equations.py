@@ -31,6 +31,7 @@ import numpy as np
 from numba import njit
 from numba.extending import register_jitable
 
+from airship_cli.model.names import N_CONTROLS, N_INPUTS, N_STATES
 from airship_cli.model.params import AERO_DERIVATIVES, Params
 
 PARAM_NAMES = tuple(f.name for f in fields(Params))
@@ -62,7 +63,7 @@ CNB, CNP, CNR, CNDR, CNDA = (_at(n) for n in ("Cnb", "Cnp", "Cnr", "Cndr", "Cnda
 FIN_STALL, STALL, STALL_M, POST_STALL, UPWASH = (_at(n) for n in (
     "fin_stall", "fin_stall_rad", "fin_stall_sharpness", "fin_post_stall_ratio", "fin_upwash"))
 
-N_STATES, N_CONTROLS, N_INPUTS = 8, 5, 14       # inputs of a column: 8 states, 5 controls, density
+# N_STATES, N_CONTROLS, N_INPUTS (a column: states, controls, density) come from the table in model/names.py
 COMPLEX_STEP = 1e-30
 
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from airship_cli.errors import VehicleError
 from airship_cli.model import geometry
-from airship_cli.model.names import CONTROL_NAMES
+from airship_cli.model.names import CONTROL_NAMES, CONTROLS, Control
 from airship_cli.model.params import AERO_DERIVATIVES, AERO_JONES_DELAURIER, Params
 from airship_cli.model.schema import Derivatives, VehicleFile
 from airship_cli.yamlio import YamlDocument, dotted, parse_yaml, read_input_text, validate_document
@@ -231,10 +231,11 @@ def _derive(spec: VehicleFile) -> tuple[Params, Limits, dict[str, float]]:
 
     if prop.mode == "power":
         _require(prop.max_power_W is not None, "power mode needs max_power_W", "propulsion.max_power_W")
-    _require(prop.throttle_min < prop.throttle_max, "throttle_min must be below throttle_max",
-             "propulsion.throttle_min")
-    _require(prop.tilt_min_deg < prop.tilt_max_deg, "tilt_min_deg must be below tilt_max_deg",
-             "propulsion.tilt_min_deg")
+    for row in CONTROLS:
+        if not row.symmetric:
+            low, high = (key.rpartition(".")[2] for key in row.limits_keys)
+            _require(_lookup(spec, row.lower_key) < _lookup(spec, row.upper_key), f"{low} must be below {high}",
+                     row.lower_key)
     _require(lim.airspeed_min_mps < lim.airspeed_max_mps, "airspeed_min must be below airspeed_max",
              "limits.airspeed_min_mps")
     base = dict(mass_kg=m, mx_kg=mx, my_kg=my, mz_kg=mz, jx=mass.inertia_x_kgm2, jy=mass.inertia_y_kgm2,
@@ -250,13 +251,19 @@ def _derive(spec: VehicleFile) -> tuple[Params, Limits, dict[str, float]]:
     for name, value in vars(params).items():
         _require(math.isfinite(float(value)), f"derived constant {name} is not finite", "aerodynamics")
     fin = lim.fin_deflection_deg * DEG
-    controls = {"throttle": (prop.throttle_min, prop.throttle_max), "elevator": (-fin, fin),
-                "aileron": (-fin, fin), "rudder": (-fin, fin),
-                "tilt": (prop.tilt_min_deg * DEG, prop.tilt_max_deg * DEG)}
+    controls = {row.name: _control_limits(spec, row) for row in CONTROLS}
     states = {"V": (lim.airspeed_min_mps, lim.airspeed_max_mps),
               "alpha": (-lim.alpha_max_deg * DEG, lim.alpha_max_deg * DEG),
               "beta": (-lim.beta_max_deg * DEG, lim.beta_max_deg * DEG)}
     return params, Limits(controls=controls, states=states, fin_deflection_rad=fin), derived
+
+
+def _control_limits(spec: VehicleFile, row: Control) -> tuple[float, float]:
+    """(min, max) of a control in SI from the vehicle-file keys its table row names."""
+    upper = float(_lookup(spec, row.upper_key)) * row.key_to_si
+    if row.symmetric:
+        return -upper, upper
+    return float(_lookup(spec, row.lower_key)) * row.key_to_si, upper
 
 
 def _derivative_constants(a: Derivatives) -> dict[str, float]:
