@@ -5,6 +5,8 @@ plotting module they do not use."""
 from __future__ import annotations
 
 import importlib
+import sys
+import types
 from collections.abc import Callable
 
 
@@ -24,4 +26,23 @@ def lazy_exports(package: str, where: dict[str, tuple[str, ...]]) -> tuple[Calla
     def __dir__() -> list[str]:
         return names
 
+    module = sys.modules[package]
+    module.__class__ = _ExportingPackage
+    module._lazy_names = frozenset(home)
     return __getattr__, __dir__, names
+
+
+class _ExportingPackage(types.ModuleType):
+    """A package whose exported names stay its exports when a submodule of the same name is imported.
+
+    Importing ``airship_cli.model.outputs`` sets the package's attribute ``outputs`` to that module,
+    and the lazy ``__getattr__`` would never be asked again: ``model.outputs(...)`` would then find
+    the module, depending on what happened to be imported first. Such a binding is refused; the
+    submodule stays importable by its full name (``from airship_cli.model.outputs import ...``).
+    """
+
+    def __setattr__(self, name: str, value) -> None:
+        if (isinstance(value, types.ModuleType) and value.__name__ == f"{self.__name__}.{name}"
+                and name in self.__dict__.get("_lazy_names", ())):
+            return
+        super().__setattr__(name, value)

@@ -13,48 +13,39 @@ from collections.abc import Callable
 
 import numpy as np
 
+from airship_cli.model.dynamics import thrust_N, wind_angles
+from airship_cli.model.outputs import outputs as model_outputs
+from airship_cli.model.outputs import turn_rate_radps
+
 Gap = Callable[..., object]  # (x, controls, density, vehicle, target) -> residual
 
 
 def _gamma(x, c, rho, vehicle, target):
-    from airship_cli.model.dynamics import wind_angles
-
     sin_gamma, _, _ = wind_angles(x[1], x[2], x[6], x[7])
     return sin_gamma - np.sin(target)
 
 
 def _mu(x, c, rho, vehicle, target):
-    from airship_cli.model.dynamics import wind_angles
-
     _, cg_smu, cg_cmu = wind_angles(x[1], x[2], x[6], x[7])
     return cg_smu * np.cos(target) - cg_cmu * np.sin(target)
 
 
 def _turn_rate(x, c, rho, vehicle, target):
-    from airship_cli.model.outputs import turn_rate_radps
-
     return turn_rate_radps(x[4], x[5], x[6], x[7]) - target
 
 
 def _turn_radius(x, c, rho, vehicle, target):
     """R_t = V cos γ / ψ̇ (the horizontal radius of model.outputs.turn_radius_m) as V cos γ − R_t ψ̇ = 0."""
-    from airship_cli.model.dynamics import wind_angles
-    from airship_cli.model.outputs import turn_rate_radps
-
     _, cg_smu, cg_cmu = wind_angles(x[1], x[2], x[6], x[7])
     cos_gamma = np.sqrt(cg_smu * cg_smu + cg_cmu * cg_cmu)
     return x[0] * cos_gamma - target * turn_rate_radps(x[4], x[5], x[6], x[7])
 
 
 def _thrust(x, c, rho, vehicle, target):
-    from airship_cli.model.dynamics import thrust_N
-
     return thrust_N(vehicle.params, c[0], x[0]) - target
 
 
 def _power(x, c, rho, vehicle, target):
-    from airship_cli.model.dynamics import thrust_N
-
     return thrust_N(vehicle.params, c[0], x[0]) * x[0] - target
 
 
@@ -66,9 +57,7 @@ SMOOTH_GAPS: dict[str, Gap] = {
 
 def output_gap(index: int) -> Gap:
     """Fallback for any other output: the model's outputs row ``index`` minus the target (float only)."""
-    from airship_cli.model import outputs
-
     def gap(x, c, rho, vehicle, target):
-        return outputs(x, c, rho, vehicle)[index] - target
+        return model_outputs(x, c, rho, vehicle)[index] - target
 
     return gap
