@@ -8,12 +8,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from airship_cli.model.names import SYMBOLS
 from airship_cli.units import DIMENSIONS, UNITS, dimension_of
 
-SYMBOLS = {"V": "V", "alpha": "α", "beta": "β", "phi": "φ", "theta": "θ", "p": "p", "q": "q", "r": "r",
-           "throttle": "η", "elevator": "δe", "aileron": "δa", "rudder": "δr", "tilt": "ζ",
-           "gamma": "γ", "mu": "μ", "density": "ρ", "altitude": "h", "turn_rate": "ψ̇",
-           "turn_radius": "R"}
+__all__ = ["SYMBOLS", "to_display"]   # SYMBOLS: the model's table of states, controls and outputs
 
 
 def to_display(value: float | np.ndarray, si_unit: str) -> tuple[float | np.ndarray, str]:

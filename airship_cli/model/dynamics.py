@@ -12,6 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from airship_cli.model import equations as eq
+from airship_cli.model.atmosphere import density_from_altitude
+from airship_cli.model.names import N_CONTROLS, N_INPUTS, N_STATES, PSI, Z_E
 
 _COMPILED_DTYPES = (np.dtype(float), np.dtype(complex))
 
@@ -61,15 +63,15 @@ def _stack(parts, like):
 
 
 def model_inputs(x, controls, density):
-    """(14, K) columns [8 states, 5 controls, density] of the compiled model, and the trailing shape."""
+    """(N_INPUTS, K) columns [states, controls, density] of the compiled model, and the trailing shape."""
     x, u, rho = np.asarray(x), np.asarray(controls), np.asarray(density)
     shape = np.broadcast_shapes(x.shape[1:], u.shape[1:], rho.shape)
     dtype = np.result_type(x, u, rho, float)
-    X = np.empty((eq.N_INPUTS,) + shape, dtype=dtype)
-    X[:eq.N_STATES] = x[:eq.N_STATES]
-    X[eq.N_STATES:eq.N_STATES + eq.N_CONTROLS] = u
+    X = np.empty((N_INPUTS,) + shape, dtype=dtype)
+    X[:N_STATES] = x[:N_STATES]
+    X[N_STATES:N_STATES + N_CONTROLS] = u
     X[-1] = rho
-    return X.reshape(eq.N_INPUTS, -1), shape
+    return X.reshape(N_INPUTS, -1), shape
 
 
 def state_derivative(x, controls, density, vehicle):
@@ -77,18 +79,15 @@ def state_derivative(x, controls, density, vehicle):
     X, shape = model_inputs(x, controls, density)
     if X.dtype not in _COMPILED_DTYPES:
         return state_derivative_reference(x, controls, density, vehicle)
-    out = np.empty((eq.N_STATES, X.shape[1]), dtype=X.dtype)
+    out = np.empty((N_STATES, X.shape[1]), dtype=X.dtype)
     eq.derivative_columns(eq.pack(vehicle.params), X, out)
-    return out.reshape((eq.N_STATES,) + shape)
+    return out.reshape((N_STATES,) + shape)
 
 
 def state_derivative_reference(x, controls, density, vehicle):
     """:func:`state_derivative` evaluated as plain numpy on the whole arrays (same equations)."""
     x = np.asarray(x)
-    V, alpha, beta, p, q, r, phi, theta = x[:8]
-    throttle, elevator, aileron, rudder, tilt = np.asarray(controls)
-    return _stack(eq.rates(eq.pack(vehicle.params), V, alpha, beta, p, q, r, phi, theta, throttle, elevator,
-                           aileron, rudder, tilt, density), x)
+    return _stack(eq.rates(eq.pack(vehicle.params), *x[:N_STATES], *np.asarray(controls), density), x)
 
 
 def state_derivative_12(x12, controls, density, vehicle):
@@ -99,9 +98,7 @@ def state_derivative_12(x12, controls, density, vehicle):
     """
     x12 = np.asarray(x12)
     if density is None:
-        from airship_cli.model.atmosphere import density_from_altitude
-
-        density = density_from_altitude(-np.real(x12[11]))
+        density = density_from_altitude(-np.real(x12[Z_E]))
     rates = tuple(state_derivative_reference(x12, controls, density, vehicle))
-    V, alpha, beta, _p, q, r, phi, theta, psi = x12[:9]
+    V, alpha, beta, _p, q, r, phi, theta, psi = x12[:PSI + 1]
     return _stack(rates + eq.kinematics(V, alpha, beta, q, r, phi, theta, psi), x12)

@@ -6,23 +6,22 @@ import numpy as np
 
 from airship_cli.model import equations as eq
 from airship_cli.model.dynamics import model_inputs, state_derivative, state_derivative_reference
-
-N_STATES, N_CONTROLS = 8, 5
+from airship_cli.model.names import N_CONTROLS, N_INPUTS, N_STATES
 COMPLEX_STEP = eq.COMPLEX_STEP
 
 
 def state_jacobian(x, controls, density, vehicle, *, with_density=False):
-    """(8, 13, ...) complex-step Jacobian [∂f/∂x | ∂f/∂u], exact to rounding, compiled (complex step
-    inside the kernel); ``with_density`` adds ∂f/∂ρ as a 14th column.
+    """(8, 13, ...) = (N_STATES, N_STATES + N_CONTROLS, ...) complex-step Jacobian [∂f/∂x | ∂f/∂u], exact
+    to rounding, compiled (complex step inside the kernel); ``with_density`` adds ∂f/∂ρ as a last column.
 
     x (8, ...), controls (5, ...): the trailing axes (a batch of points) are kept after the columns.
     """
     X, shape = model_inputs(x, controls, density)
     if X.dtype != np.dtype(float):
         raise TypeError("state_jacobian needs real states, controls and density")
-    out = np.empty((N_STATES, eq.N_INPUTS, X.shape[1]))
+    out = np.empty((N_STATES, N_INPUTS, X.shape[1]))
     eq.jacobian_columns(eq.pack(vehicle.params), X, out)
-    n = eq.N_INPUTS if with_density else N_STATES + N_CONTROLS
+    n = N_INPUTS if with_density else N_STATES + N_CONTROLS
     return out[:, :n].reshape((N_STATES, n) + shape)
 
 

@@ -8,7 +8,7 @@ from airship_cli.model import equations as eq
 from airship_cli.model.aero import coefficients
 from airship_cli.model.atmosphere import MAX_ALTITUDE_M, MIN_ALTITUDE_M, altitude_from_density, isa
 from airship_cli.model.dynamics import flight_path_angle, thrust_N, wind_bank_angle
-from airship_cli.model.names import OUTPUT_NAMES
+from airship_cli.model.names import AILERON, ELEVATOR, N_STATES, OUTPUT_NAMES, RUDDER, THROTTLE
 
 _RHO_LO = float(isa(MAX_ALTITUDE_M)[2])
 _RHO_HI = float(isa(MIN_ALTITUDE_M)[2])
@@ -54,8 +54,8 @@ def outputs(x, controls, density, vehicle):
     x = np.asarray(x, dtype=float)
     u = np.asarray(controls, dtype=float)
     P = vehicle.params
-    V, alpha, beta, p, q, r, phi, theta = x[:8]
-    throttle, elevator, aileron, rudder, _tilt = u
+    V, alpha, beta, p, q, r, phi, theta = x[:N_STATES]
+    throttle, elevator, aileron, rudder = u[THROTTLE], u[ELEVATOR], u[AILERON], u[RUDDER]
     gamma = flight_path_angle(alpha, beta, phi, theta)
     mu = wind_bank_angle(alpha, beta, phi, theta)
     turn_rate = turn_rate_radps(q, r, phi, theta)

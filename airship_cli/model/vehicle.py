@@ -9,12 +9,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from airship_cli.errors import VehicleError
 from airship_cli.model import geometry
 from airship_cli.model.names import CONTROL_NAMES, CONTROLS, Control
 from airship_cli.model.params import AERO_DERIVATIVES, AERO_JONES_DELAURIER, Params
 from airship_cli.model.schema import Derivatives, VehicleFile
+from airship_cli.resources import shipped_vehicles, vehicles_dir
 from airship_cli.yamlio import YamlDocument, dotted, parse_yaml, read_input_text, validate_document
 
 DEG = math.pi / 180.0
@@ -107,15 +109,11 @@ _WITH_VALUES_MAX = 32
 
 
 def _dump_yaml(data: dict) -> str:
-    import yaml
-
     return yaml.safe_dump(data, sort_keys=False)
 
 
 def load_vehicle(name_or_path: str | Path) -> Vehicle:
     """Load a shipped vehicle by name (a file in ``vehicles/``) or a vehicle file by path."""
-    from airship_cli.resources import shipped_vehicles, vehicles_dir
-
     text = str(name_or_path)
     path = Path(text)
     if not (path.suffix in (".yaml", ".yml") or path.exists() or "/" in text or "\\" in text):

@@ -8,6 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from airship_cli.model.atmosphere import isa_density
+from airship_cli.model.names import CONTROL_NAMES, N_CONTROLS, N_STATES, OUTPUT_NAMES, OUTPUT_UNITS, X_E, Y_E, Z_E
+from airship_cli.model.outputs import outputs
 from airship_cli.simulation.controls import saturation_fraction
 from airship_cli.simulation.disturbances import gust_samples
 
@@ -17,8 +19,8 @@ EXTRA_OUTPUTS = (("ground_speed", "m/s"), ("climb_rate", "m/s"), ("gust_u", "m/s
 
 @dataclass(frozen=True)
 class Columns:
-    controls: np.ndarray        # (n, 5) applied
-    saturated: np.ndarray       # (5,) fraction of samples clipped
+    controls: np.ndarray        # (n, N_CONTROLS) applied
+    saturated: np.ndarray       # (N_CONTROLS,) fraction of samples clipped
     density: np.ndarray         # (n,)
     outputs: np.ndarray         # (n, k)
     control_names: tuple[str, ...]
@@ -27,23 +29,21 @@ class Columns:
 
 
 def sampled_columns(run, rhs, raw, law, vehicle, disturbances, airspeed0: float) -> Columns:
-    from airship_cli.model import CONTROL_NAMES, OUTPUT_NAMES, OUTPUT_UNITS, outputs
-
     n = run.t.size
     names = tuple(OUTPUT_NAMES) + tuple(e[0] for e in EXTRA_OUTPUTS)
     units = tuple(OUTPUT_UNITS) + tuple(e[1] for e in EXTRA_OUTPUTS)
     if n == 0:
-        return Columns(np.zeros((0, 5)), np.zeros(5), np.zeros(0), np.zeros((0, len(names))),
+        return Columns(np.zeros((0, N_CONTROLS)), np.zeros(N_CONTROLS), np.zeros(0), np.zeros((0, len(names))),
                        tuple(CONTROL_NAMES), names, units)
-    altitude = -run.y[:, 11]
+    altitude = -run.y[:, Z_E]
     density = np.array([isa_density(h) for h in altitude])
     args = list(zip(run.t.tolist(), altitude.tolist(), density.tolist(), strict=True))
     applied = np.array([law(*a) for a in args], float)
     unclipped = np.array([raw(*a) for a in args], float)
-    model_out = np.asarray(outputs(run.y.T[:8], applied.T, density, vehicle), float).T
+    model_out = np.asarray(outputs(run.y.T[:N_STATES], applied.T, density, vehicle), float).T
     rates = np.array([rhs(t, y) for t, y in zip(run.t, run.y, strict=True)], float)
     gusts = gust_samples(disturbances, airspeed0, run.t, run.y)
-    extra = np.column_stack([np.hypot(rates[:, 9], rates[:, 10]), -rates[:, 11], gusts])
+    extra = np.column_stack([np.hypot(rates[:, X_E], rates[:, Y_E]), -rates[:, Z_E], gusts])
     return Columns(applied, saturation_fraction(unclipped, applied), density, np.hstack([model_out, extra]),
                    tuple(CONTROL_NAMES), names, units)
 
