@@ -7,6 +7,9 @@ Library code raises these; only the CLI turns them into messages and exit codes:
 
 from __future__ import annotations
 
+import traceback
+from pathlib import Path
+
 MAX_MESSAGE_CHARS = 1000  # an echoed value is cut to an excerpt: a message never repeats a huge input
 MAX_KEY_CHARS = 120
 
@@ -86,9 +89,6 @@ class OutputExistsError(InputError):
 
 def exception_where(exc: BaseException) -> str:
     """``Type: message (at file:line)`` of the innermost frame: an unexpected error, told without a traceback."""
-    import traceback
-    from pathlib import Path
-
     frames = traceback.extract_tb(exc.__traceback__)
     at = f" (at {Path(frames[-1].filename).name}:{frames[-1].lineno})" if frames else ""
     return f"{type(exc).__name__}: {exc}{at}"

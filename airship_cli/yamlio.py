@@ -13,9 +13,10 @@ import os
 import stat
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, get_args, get_origin
 
 import yaml
+from pydantic import BaseModel, ValidationError
 
 from airship_cli.errors import InputError
 
@@ -277,18 +278,12 @@ def _allowed_keys(model: Any, loc: tuple) -> list[str]:
 
 def _models_in(annotation: Any) -> list:
     """The pydantic models inside an annotation (``M``, ``M | None``, ``list[M]``, ``A | B`` …)."""
-    from typing import get_args
-
-    from pydantic import BaseModel
-
     if isinstance(annotation, type) and issubclass(annotation, BaseModel):
         return [annotation]
     return [m for arg in get_args(annotation) for m in _models_in(arg)]
 
 
 def _literal_values(model) -> set:
-    from typing import Literal, get_args, get_origin
-
     return {v for f in model.model_fields.values() if get_origin(f.annotation) is Literal
             for v in get_args(f.annotation)}
 
@@ -301,8 +296,6 @@ def _short(value: Any, limit: int = 60) -> str:
 def validate_document(model: Any, doc: YamlDocument, error_cls: type[InputError] = InputError,
                       context: dict | None = None) -> Any:
     """Validate ``doc.data`` against the pydantic ``model``; errors become ``error_cls``."""
-    from pydantic import ValidationError
-
     if not isinstance(doc.data, dict):
         raise error_cls("expected a mapping of keys at the top of the file", source=doc.source, line=1)
     try:

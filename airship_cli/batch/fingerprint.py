@@ -13,7 +13,11 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import h5py
+
 from airship_cli import __version__
+from airship_cli.scenario import load_scenario
+from airship_cli.simulation.spec import BranchSource
 
 ATTRIBUTE = "batch_inputs_sha256"
 
@@ -39,8 +43,6 @@ def continuation_inputs(scenario) -> list[bytes]:
 
 def branch_sources(obj: Any) -> Iterator[Any]:
     """Every BranchSource inside a (nested) dataclass, tuple or dict, in order."""
-    from airship_cli.simulation.spec import BranchSource
-
     if isinstance(obj, BranchSource):
         yield obj
     elif dataclasses.is_dataclass(obj) and not isinstance(obj, type):
@@ -56,8 +58,6 @@ def branch_sources(obj: Any) -> Iterator[Any]:
 
 def simulation_inputs(sim) -> list[bytes]:
     """Each referenced scenario or result file (its bytes) and, for a scenario, its vehicle's text."""
-    from airship_cli.scenario import load_scenario
-
     blobs: list[bytes] = []
     seen: set[tuple[str, Path]] = set()
     for src in branch_sources(sim):
@@ -73,8 +73,6 @@ def simulation_inputs(sim) -> list[bytes]:
 
 def stored_fingerprint(path: Path) -> str | None:
     """The fingerprint a batch stored in a result file (None when absent or unreadable)."""
-    import h5py
-
     try:
         with h5py.File(path, "r") as f:
             value = f.attrs.get(ATTRIBUTE)
@@ -87,7 +85,5 @@ def stored_fingerprint(path: Path) -> str | None:
 
 def store_fingerprint(path: Path, value: str) -> None:
     """Write the fingerprint into a result file (the batch's temporary copy, before its rename)."""
-    import h5py
-
     with h5py.File(path, "r+") as f:
         f.attrs[ATTRIBUTE] = value

@@ -5,7 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from airship_cli.batch.fingerprint import simulation_inputs
 from airship_cli.batch.kind import Kind
+from airship_cli.results.hdf5_sim import read_simulation, write_simulation
+from airship_cli.simulation import run_simulation, simulation_from_text
 
 
 @dataclass(frozen=True)
@@ -42,10 +45,6 @@ def simulation_digest(result) -> SimulationDigest:
 
 def simulation_kind() -> Kind:
     """The simulation kind (its engine and HDF5 writer are imported when a batch needs them)."""
-    from airship_cli.batch.fingerprint import simulation_inputs
-    from airship_cli.results.hdf5_sim import read_simulation, write_simulation
-    from airship_cli.simulation import run_simulation, simulation_from_text
-
     def write(result, path: Path):
         return write_simulation(result, path, overwrite=True)
 

@@ -17,9 +17,14 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
+from airship_cli.batch.digest import digest
+from airship_cli.batch.fingerprint import continuation_inputs
 from airship_cli.batch.kind import Kind
 from airship_cli.batch.simulation_kind import simulation_kind
 from airship_cli.errors import AirshipError, InputError, exception_where
+from airship_cli.maneuver import run_continuation
+from airship_cli.results import read_result, write_result
+from airship_cli.scenario import scenario_from_text
 
 OK, FAILED, CACHED, NOT_RUN = "ok", "failed", "cached", "not run"
 
@@ -56,12 +61,6 @@ class Outcome:
 
 
 def _continuation_kind() -> Kind:
-    from airship_cli.batch.digest import digest
-    from airship_cli.batch.fingerprint import continuation_inputs
-    from airship_cli.maneuver import run_continuation
-    from airship_cli.results import read_result, write_result
-    from airship_cli.scenario import scenario_from_text
-
     return Kind(
         name="continuation",
         detect=lambda data: "continuation" in data,

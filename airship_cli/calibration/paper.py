@@ -16,7 +16,16 @@ from typing import Any
 import numpy as np
 import yaml
 
+from airship_cli.calibration.solve import TargetSolver
+from airship_cli.calibration.targets import targets_from_text
+from airship_cli.maneuver import designed_points, run_continuation
+from airship_cli.maneuver.result import NO_MARGIN
+from airship_cli.model import load_vehicle
+from airship_cli.model.atmosphere import altitude_from_density
 from airship_cli.resources import REPO_DIR, scenarios_dir
+from airship_cli.scenario import scenario_from_text
+from airship_cli.scenario.names import airship_names
+from airship_cli.units import split_key
 
 PAPER_FILE = REPO_DIR / "reference" / "paper.yaml"
 DEG = math.pi / 180.0
@@ -59,9 +68,6 @@ def _tolerance(key: str, value: float, tol: dict) -> float:
 
 
 def _unit(key: str) -> tuple[str, float]:
-    from airship_cli.scenario.names import airship_names
-    from airship_cli.units import split_key
-
     names = airship_names()
     parsed = split_key(key, {**names.states, **names.controls, **names.outputs})
     if parsed is None:
@@ -70,8 +76,6 @@ def _unit(key: str) -> tuple[str, float]:
 
 
 def _target(name: str, scenario: str, at: dict, vehicle):
-    from airship_cli.calibration.targets import targets_from_text
-
     text = yaml.safe_dump({"name": "paper", "targets": [
         {"name": name, "kind": "trim", "scenario": str(scenarios_dir() / f"{scenario}.yaml"), "at": at,
          "stable": True}]})
@@ -81,9 +85,6 @@ def _target(name: str, scenario: str, at: dict, vehicle):
 def _branch(scenario: str, vehicle, cache: dict):
     if scenario in cache:
         return cache[scenario]
-    from airship_cli.maneuver import run_continuation
-    from airship_cli.scenario import scenario_from_text
-
     path = scenarios_dir() / f"{scenario}.yaml"
     sc = scenario_from_text(path.read_text(encoding="utf-8"), str(path), path.parent, vehicle=vehicle)
     cache[scenario] = run_continuation(sc).branches["main"]
@@ -110,9 +111,6 @@ def compare(vehicle=None, simulate: bool = True, paper: dict | None = None) -> C
 
     The open-loop flights (``simulate``) fly the shipped simulation scenarios, which name the shipped
     vehicle: they run only for the default, and a note says so for any other vehicle."""
-    from airship_cli.calibration.solve import TargetSolver
-    from airship_cli.model import load_vehicle
-
     paper = paper or load_paper()
     shipped = vehicle is None
     vehicle = vehicle or load_vehicle("stratospheric_gertler")
@@ -231,10 +229,6 @@ def _column(branch, name):
 
 
 def _findings(cmp: Comparison, paper: dict, vehicle, cache: dict) -> None:
-    from airship_cli.maneuver import designed_points
-    from airship_cli.maneuver.result import NO_MARGIN
-    from airship_cli.model.atmosphere import altitude_from_density
-
     f = paper["findings"]
     tol = paper["tolerances"]
     level = _branch("straight_level", vehicle, cache)
@@ -335,9 +329,6 @@ def _authority(vehicle) -> tuple[float, float]:
 
 
 def _largest_on_stable_segment(vehicle, surface: str, state: str) -> float:
-    from airship_cli.maneuver import run_continuation
-    from airship_cli.scenario import scenario_from_text
-
     controls = {"tilt_deg": 0.0, "throttle": 0.1913, "elevator_deg": 1.3145, "aileron_deg": 0.0,
                 "rudder_deg": 0.0}
     controls.pop(f"{surface}_deg")

@@ -13,7 +13,11 @@ from pathlib import Path
 
 import yaml
 
-from airship_cli.calibration.paper import Comparison, compare
+from airship_cli.calibration.paper import Comparison, compare, load_paper
+from airship_cli.calibration.prose import count_values, prose_values, render
+from airship_cli.maneuver.result import ContinuationResult
+from airship_cli.model import load_vehicle
+from airship_cli.plotting import quantity_figure, save_figure
 from airship_cli.resources import REPO_DIR
 
 DOC = REPO_DIR / "docs" / "paper-reproduction.md"
@@ -54,9 +58,6 @@ def record(cmp: Comparison) -> dict:
 
 
 def figures(cmp: Comparison, folder: Path = FIGURES) -> list[tuple[str, str]]:
-    from airship_cli.maneuver.result import ContinuationResult
-    from airship_cli.plotting import quantity_figure, save_figure
-
     folder.mkdir(parents=True, exist_ok=True)
     out = []
     for name, scenario, names, caption in FIGURE_SPECS:
@@ -72,9 +73,6 @@ def figures(cmp: Comparison, folder: Path = FIGURES) -> list[tuple[str, str]]:
 
 
 def markdown(cmp: Comparison, figs: list[tuple[str, str]]) -> str:
-    from airship_cli.calibration.paper import load_paper
-    from airship_cli.calibration.prose import count_values
-
     rows = cmp.rows
     met = sum(r.met for r in rows)
     tol = load_paper()["tolerances"]
@@ -112,10 +110,6 @@ def markdown(cmp: Comparison, figs: list[tuple[str, str]]) -> str:
 
 def notes(cmp: Comparison, template_path: Path = NOTES) -> str:
     """The notes template with every number filled from this run (calibration/prose.py)."""
-    from airship_cli.calibration.paper import load_paper
-    from airship_cli.calibration.prose import prose_values, render
-    from airship_cli.model import load_vehicle
-
     if not template_path.is_file():
         return ""
     values = prose_values(cmp, load_paper(), cmp.vehicle or load_vehicle("stratospheric_gertler"))

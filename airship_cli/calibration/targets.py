@@ -35,9 +35,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
+import yaml
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from airship_cli.errors import InputError
+from airship_cli.scenario import scenario_from_text
+from airship_cli.scenario.names import airship_names
+from airship_cli.units import split_key
 from airship_cli.yamlio import KeyPath, YamlDocument, dotted, load_yaml, parse_yaml, read_input_text, validate_document
 
 
@@ -144,12 +148,6 @@ def _fail(doc: YamlDocument, path: KeyPath, message: str) -> CalibrationError:
 
 
 def targets_from_document(doc: YamlDocument, base: Path) -> Targets:
-    import yaml
-
-    from airship_cli.scenario import scenario_from_text
-    from airship_cli.scenario.names import airship_names
-    from airship_cli.units import split_key
-
     spec = validate_document(TargetsFile, doc, CalibrationError)
     names = airship_names()
     known = {**names.states, **names.controls, **names.outputs}
@@ -225,8 +223,6 @@ def targets_from_document(doc: YamlDocument, base: Path) -> Targets:
 
 
 def _with_continuation(text: str, key: str, value: float) -> str:
-    import yaml
-
     data = yaml.safe_load(text)
     if not isinstance(data, dict) or "continuation" in data:
         return text

@@ -16,6 +16,8 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from airship_cli.errors import AirshipError
+from airship_cli.maneuver.curves import scenario_of
 from airship_cli.plotting.envelope_region import Region, edge_outputs, stable_feasible_region
 from airship_cli.plotting.style import LINE_WIDTH, axis_label, color, display_values, new_figure
 from airship_cli.plotting.sweep_overlay import SweepLocus, sweep_locus
@@ -172,9 +174,6 @@ def _distinct(corners: list) -> list:
 
 def _limits(result) -> tuple:
     """The scenario's limits, from the scenario text the result file carries (none if it does not parse)."""
-    from airship_cli.errors import AirshipError
-    from airship_cli.maneuver.curves import scenario_of
-
     try:
         return tuple(scenario_of(result).limits)
     except (AirshipError, ValueError, OSError):

@@ -6,6 +6,9 @@ import math
 from pathlib import Path
 
 from airship_cli.errors import ScenarioError, VehicleError
+from airship_cli.model import load_vehicle
+from airship_cli.model.atmosphere import MAX_ALTITUDE_M, MIN_ALTITUDE_M, density_from_altitude
+from airship_cli.resources import shipped_vehicles, vehicles_dir
 from airship_cli.scenario.callables import CheckedFunction, load_callable
 from airship_cli.scenario.curves import curve_requests
 from airship_cli.scenario.cycles import cycle_requests
@@ -23,7 +26,7 @@ from airship_cli.scenario.scenario import (
 )
 from airship_cli.scenario.schema import ScenarioSpec
 from airship_cli.units import UNITS, allowed_keys, split_key
-from airship_cli.yamlio import KeyPath, YamlDocument, load_yaml, parse_yaml, validate_document
+from airship_cli.yamlio import KeyPath, YamlDocument, dotted, load_yaml, parse_yaml, validate_document
 
 DEFAULT_VEHICLE = "stratospheric_gertler"
 MAX_FREE = 4  # the paper's rule: at most m - 1 of the m = 5 controls
@@ -36,8 +39,6 @@ class _Checker:
         self.doc = doc
 
     def fail(self, path: KeyPath, message: str) -> ScenarioError:
-        from airship_cli.yamlio import dotted
-
         return ScenarioError(message, source=self.doc.source, key=dotted(path) or None,
                              line=self.doc.line_of(path))
 
@@ -237,9 +238,6 @@ def _resolve_vehicle(spec: ScenarioSpec, check: _Checker, base: Path, given=None
     if given is not None:
         source = str(getattr(given, "source", ""))
         return _with_overrides(given, spec, check), source if Path(source).is_file() else None
-    from airship_cli.model import load_vehicle
-    from airship_cli.resources import shipped_vehicles
-
     ref = spec.vehicle or DEFAULT_VEHICLE
     looks_like_path = ref.endswith((".yaml", ".yml")) or "/" in ref
     if looks_like_path:
@@ -248,8 +246,6 @@ def _resolve_vehicle(spec: ScenarioSpec, check: _Checker, base: Path, given=None
             raise check.fail(("vehicle",), f"vehicle file not found: {path}")
         target = str(path)
     elif ref in shipped_vehicles():
-        from airship_cli.resources import vehicles_dir
-
         target = str(vehicles_dir() / f"{ref}.yaml")
     else:
         raise check.fail(("vehicle",), f"unknown vehicle '{ref}'; expected a path to a vehicle file or "
@@ -347,8 +343,6 @@ def _airship_fixed(spec: ScenarioSpec, names: AirshipNames, parameter: Parameter
 
 def _check_altitudes(path: KeyPath, key: str, values, factor: float, check: _Checker) -> None:
     """Altitudes (in the unit of ``key``, ``factor`` to m) must lie in the atmosphere model's range."""
-    from airship_cli.model.atmosphere import MAX_ALTITUDE_M, MIN_ALTITUDE_M
-
     if all(MIN_ALTITUDE_M <= v * factor <= MAX_ALTITUDE_M for v in values):
         return
     unit = key.rpartition("_")[2]
@@ -359,8 +353,6 @@ def _check_altitudes(path: KeyPath, key: str, values, factor: float, check: _Che
 
 
 def _airship_density(spec: ScenarioSpec, parameter: Parameter, check: _Checker) -> float | None:
-    from airship_cli.model.atmosphere import density_from_altitude
-
     cond = spec.condition
     given = {k: v for k, v in (("density_kgpm3", cond.density_kgpm3), ("altitude_m", cond.altitude_m),
                                ("altitude_km", cond.altitude_km)) if v is not None}
