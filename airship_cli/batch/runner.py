@@ -12,15 +12,18 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
+import threading
 import time
 import uuid
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
+from urllib.parse import urlsplit
 
 from airship_cli.batch.fingerprint import store_fingerprint, stored_fingerprint
 from airship_cli.batch.plan import BatchPlan
+from airship_cli.batch.summary import write_summary
 from airship_cli.batch.tasks import CACHED, FAILED, NOT_RUN, OK, Outcome, Task, kinds, run_task
 from airship_cli.errors import AirshipError, InputError, RunError
 from airship_cli.results.atomic import atomic_path
@@ -121,8 +124,6 @@ def check_scheduler_address(address: str) -> str:
 
     A scheduler receives the batch's tasks pickled and its workers run them: name only schedulers
     you trust."""
-    from urllib.parse import urlsplit
-
     expected = "expected tcp://host:port or tls://host:port (the address of a Dask scheduler)"
     try:
         parts = urlsplit(address)
@@ -179,8 +180,6 @@ def _connect(address: str, tls: TlsFiles | None = None):
     """A client of the scheduler at ``address``, connected within CONNECT_TIMEOUT_S (plus a margin) of
     wall time whatever answers there: Dask's own timeout does not bound a server that accepts the
     connection and then says nothing a Dask client understands."""
-    import threading
-
     from distributed import Client
 
     security = _security(address, tls)
@@ -335,8 +334,6 @@ def run_batch(plan: BatchPlan, out_dir: str | Path, *, workers: int | None = Non
 def _finish(report: BatchReport, plan: BatchPlan, done: dict[str, Outcome], started: float,
             out: Path) -> BatchReport:
     """Every task's outcome (NOT_RUN when it did not finish) and summary.h5 written."""
-    from airship_cli.batch.summary import write_summary
-
     report.outcomes = [done.get(t.name, Outcome(t.name, NOT_RUN)) for t in plan.tasks]
     report.elapsed_s = time.perf_counter() - started
     report.summary_path = write_summary(report, out / SUMMARY_NAME)
