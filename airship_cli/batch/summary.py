@@ -19,7 +19,6 @@ counts and row indices ``1``):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -30,24 +29,17 @@ import yaml
 
 from airship_cli import __version__
 from airship_cli.batch.digest import ENVELOPE, ENVELOPE_UNITS, TaskDigest
-from airship_cli.errors import ResultFileError
 from airship_cli.results.atomic import atomic_path
+from airship_cli.results.h5io import SCHEMA_VERSION, strings, write_column, write_strings, write_tool_attrs
+from airship_cli.results.records import BatchSummary  # re-exported: the record (results/ is the sink)
+from airship_cli.results.summary import KIND_BATCH, read_summary  # re-exported (the reader of summary.h5)
 from airship_cli.units import DIMENSIONS, UNITS
 
-SCHEMA_VERSION = 1
-KIND_BATCH = "batch"
+__all__ = ["KIND_BATCH", "SCHEMA_VERSION", "SPECIAL_KINDS", "BatchSummary", "continuation_rows", "key_unit",
+           "read_summary", "write_summary"]
+
 SPECIAL_KINDS = ("LP", "H", "BP", "SAT", "USER")
 COUNT = "1"        # the unit of counts and row indices
-
-
-def _strings(values) -> np.ndarray:
-    return np.array([str(v) for v in values], dtype=h5py.string_dtype())
-
-
-def _column(group: h5py.Group, key: str, data, unit: str | None = None, dtype=float) -> None:
-    ds = group.create_dataset(key, data=np.asarray(data, dtype=dtype))
-    if unit is not None:
-        ds.attrs["units"] = unit
 
 
 def key_unit(key: str, task_text: str) -> tuple[float, str, str]:
@@ -92,8 +84,8 @@ def _write_sweep(group: h5py.Group, report) -> None:
                 si[i, j] = written[i, j] * factor
     for name, data, which in (("sweep_values", si, 0), ("sweep_values_as_written", written, 1)):
         ds = group.create_dataset(name, data=data)
-        ds.attrs["names"] = _strings(keys)
-        ds.attrs["units"] = _strings(u[which] for u in units)
+        ds.attrs["names"] = strings(keys)
+        ds.attrs["units"] = strings(u[which] for u in units)
     group.create_dataset("sweep_text", data=np.array(texts, dtype=h5py.string_dtype()).reshape(len(tasks),
                                                                                                 len(keys)))
 
@@ -113,19 +105,19 @@ def _write_tasks(f: h5py.File, report) -> None:
     outcomes = report.outcomes
     rows = continuation_rows(report)
     for key in ("name", "status", "error", "error_type", "worker"):
-        g.create_dataset(key, data=_strings(getattr(o, key) for o in outcomes))
-    g.create_dataset("kind", data=_strings(t.kind for t in report.plan.tasks))
-    g.create_dataset("file", data=_strings(f"{o.name}.h5" if o.name in report.digests else "" for o in outcomes))
-    g.create_dataset("note", data=_strings(_note(report.digests.get(o.name)) for o in outcomes))
-    _column(g, "elapsed_s", [o.elapsed_s for o in outcomes], "s")
-    _column(g, "n_points", [d.n_points if d else -1 for d in rows], COUNT, dtype=np.int64)
-    _column(g, "n_stable_feasible", [d.n_stable_feasible if d else -1 for d in rows], COUNT, dtype=np.int64)
+        write_strings(g, key, (getattr(o, key) for o in outcomes))
+    write_strings(g, "kind", (t.kind for t in report.plan.tasks))
+    write_strings(g, "file", (f"{o.name}.h5" if o.name in report.digests else "" for o in outcomes))
+    write_strings(g, "note", (_note(report.digests.get(o.name)) for o in outcomes))
+    write_column(g, "elapsed_s", [o.elapsed_s for o in outcomes], "s")
+    write_column(g, "n_points", [d.n_points if d else -1 for d in rows], COUNT, dtype=np.int64)
+    write_column(g, "n_stable_feasible", [d.n_stable_feasible if d else -1 for d in rows], COUNT, dtype=np.int64)
     counts = [[sum(p.kind == k for p in d.special_points) if d else -1 for k in SPECIAL_KINDS] for d in rows]
     ds = g.create_dataset("special_counts", data=np.array(counts, dtype=np.int64).reshape(len(rows), 5))
-    ds.attrs["names"] = _strings(SPECIAL_KINDS)
-    ds.attrs["units"] = _strings([COUNT] * len(SPECIAL_KINDS))
-    g.create_dataset("parameter_name", data=_strings(d.parameter_name if d else "" for d in rows))
-    g.create_dataset("parameter_unit", data=_strings(d.parameter_unit if d else "" for d in rows))
+    ds.attrs["names"] = strings(SPECIAL_KINDS)
+    ds.attrs["units"] = strings([COUNT] * len(SPECIAL_KINDS))
+    write_strings(g, "parameter_name", (d.parameter_name if d else "" for d in rows))
+    write_strings(g, "parameter_unit", (d.parameter_unit if d else "" for d in rows))
     if report.plan.sweep_keys:
         _write_sweep(g, report)
 
@@ -145,18 +137,18 @@ def _write_points(f: h5py.File, report) -> None:
             sp += [(i, p, d.parameter_unit) for p in d.special_points]
             dp += [(i, p, d.parameter_unit) for p in d.designed]
     g = f.create_group("special_points")
-    _column(g, "task", [i for i, *_ in sp], COUNT, dtype=np.int64)
+    write_column(g, "task", [i for i, *_ in sp], COUNT, dtype=np.int64)
     for key in ("branch", "kind", "name", "criticality"):
-        g.create_dataset(key, data=_strings(getattr(p, key) for _, p, _ in sp))
-    _column(g, "parameter", [p.parameter for _, p, _ in sp], _one_unit(u for *_, u in sp))
-    g.create_dataset("parameter_unit", data=_strings(u for *_, u in sp))
+        write_strings(g, key, (getattr(p, key) for _, p, _ in sp))
+    write_column(g, "parameter", [p.parameter for _, p, _ in sp], _one_unit(u for *_, u in sp))
+    write_strings(g, "parameter_unit", (u for *_, u in sp))
     g = f.create_group("designed_points")
-    _column(g, "task", [i for i, *_ in dp], COUNT, dtype=np.int64)
+    write_column(g, "task", [i for i, *_ in dp], COUNT, dtype=np.int64)
     for key in ("branch", "criterion", "label", "quantity", "unit"):
-        g.create_dataset(key, data=_strings(getattr(p, key) for _, p, _ in dp))
-    _column(g, "value", [p.value for _, p, _ in dp], _one_unit(p.unit for _, p, _ in dp))
-    _column(g, "parameter", [p.parameter for _, p, _ in dp], _one_unit(u for *_, u in dp))
-    g.create_dataset("parameter_unit", data=_strings(u for *_, u in dp))
+        write_strings(g, key, (getattr(p, key) for _, p, _ in dp))
+    write_column(g, "value", [p.value for _, p, _ in dp], _one_unit(p.unit for _, p, _ in dp))
+    write_column(g, "parameter", [p.parameter for _, p, _ in dp], _one_unit(u for *_, u in dp))
+    write_strings(g, "parameter_unit", (u for *_, u in dp))
 
 
 def _write_envelope(f: h5py.File, report) -> None:
@@ -165,11 +157,11 @@ def _write_envelope(f: h5py.File, report) -> None:
     units = {d.parameter_unit for d in rows if d is not None}
     parameter_unit = units.pop() if len(units) == 1 else ""
     for field, quantity, _, which in ENVELOPE:
-        _column(g, field, [d.envelope[field].value if d else math.nan for d in rows], ENVELOPE_UNITS[quantity])
-        _column(g, f"{field}_parameter", [d.envelope[field].parameter if d else math.nan for d in rows],
+        write_column(g, field, [d.envelope[field].value if d else math.nan for d in rows], ENVELOPE_UNITS[quantity])
+        write_column(g, f"{field}_parameter", [d.envelope[field].parameter if d else math.nan for d in rows],
                 parameter_unit)
         g[field].attrs["among"] = which
-    _column(g, "n_stable_feasible", [d.n_stable_feasible if d else -1 for d in rows], COUNT, dtype=np.int64)
+    write_column(g, "n_stable_feasible", [d.n_stable_feasible if d else -1 for d in rows], COUNT, dtype=np.int64)
     g.attrs["description"] = ("turn envelope per task: max |turn rate| and min |turn radius| among stable "
                               "feasible trims (and among feasible trims: *_feasible); x axis: "
                               "/tasks/sweep_values")
@@ -178,59 +170,16 @@ def _write_envelope(f: h5py.File, report) -> None:
 def write_summary(report, path: str | Path) -> Path:
     """Write the summary of a batch report atomically."""
     with atomic_path(path, overwrite=True) as tmp, h5py.File(tmp, "w") as f:
-        f.attrs["schema_version"] = SCHEMA_VERSION
-        f.attrs["kind"] = KIND_BATCH
-        f.attrs["tool_version"] = __version__
-        f.attrs["created_utc"] = datetime.now(UTC).isoformat(timespec="seconds")
+        write_tool_attrs(f, KIND_BATCH, SCHEMA_VERSION, __version__, datetime.now(UTC).isoformat(timespec="seconds"))
         f.attrs["elapsed_s"] = float(report.elapsed_s)
         f.attrs["cluster"] = report.cluster
         f.attrs["interrupted"] = bool(report.interrupted)
         f.attrs["n_tasks"] = len(report.outcomes)
         for status in ("ok", "cached", "failed", "not run"):
             f.attrs[f"n_{status.replace(' ', '_')}"] = report.count(status)
-        f.attrs["sweep_keys"] = _strings(report.plan.sweep_keys)
+        f.attrs["sweep_keys"] = strings(report.plan.sweep_keys)
         f.attrs["sweep_yaml"] = "\n---\n".join(report.plan.sweep_texts.values())
         _write_tasks(f, report)
         _write_points(f, report)
         _write_envelope(f, report)
     return Path(path)
-
-
-@dataclass(frozen=True)
-class BatchSummary:
-    """A summary file read back: file attributes and each group's columns (with their units)."""
-
-    attrs: dict[str, Any]
-    tasks: dict[str, np.ndarray]
-    special_points: dict[str, np.ndarray]
-    designed_points: dict[str, np.ndarray]
-    envelope: dict[str, np.ndarray]
-    units: dict[str, Any]            # "group/column" -> units attribute (when it has one)
-
-
-def _decode(value: Any) -> Any:
-    if isinstance(value, bytes):
-        return value.decode()
-    if isinstance(value, np.ndarray) and value.dtype.kind in "OS":
-        return np.array([_decode(v) for v in value.ravel()], dtype=object).reshape(value.shape)
-    return value
-
-
-def read_summary(path: str | Path) -> BatchSummary:
-    """Read a ``summary.h5`` back (ResultFileError when it is not one)."""
-    path = Path(path)
-    try:
-        f = h5py.File(path, "r")
-    except OSError as exc:
-        raise ResultFileError(f"cannot open the batch summary: {exc}", source=str(path)) from None
-    with f:
-        if _decode(f.attrs.get("kind")) != KIND_BATCH:
-            raise ResultFileError("not a batch summary file", source=str(path))
-        units: dict[str, Any] = {}
-        groups = {}
-        for group in ("tasks", "special_points", "designed_points", "envelope"):
-            groups[group] = {k: _decode(ds[()]) for k, ds in f[group].items()}
-            for k, ds in f[group].items():
-                if "units" in ds.attrs:
-                    units[f"{group}/{k}"] = _decode(ds.attrs["units"])
-        return BatchSummary(attrs={k: _decode(v) for k, v in f.attrs.items()}, units=units, **groups)

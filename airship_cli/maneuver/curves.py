@@ -13,7 +13,7 @@ records where it crosses the scenario's limits (SAT points: the corners of an en
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +30,7 @@ from airship_cli.maneuver.problem import (
     two_parameter_residual,
 )
 from airship_cli.maneuver.result import ContinuationResult, SpecialPointRecord
+from airship_cli.results.records_curves import CurvePoint, ManeuverCurve  # the records, re-exported here
 from airship_cli.scenario import GenericSystem, Scenario, scenario_from_text
 
 CURVE_KINDS = ("LP", "H", "SAT")
@@ -47,58 +48,6 @@ class SecondParameter:
     to_si: float
     value: float
     unit: str
-
-
-@dataclass(frozen=True)
-class CurvePoint:
-    """A located point of a curve: CP, BT, ZH, GH, HH, a limit crossing (SAT), a Hopf crossing on
-    a SAT curve (H), or a bound (BOUND); ``parameters`` (SI) in the curve's order."""
-
-    kind: str
-    name: str
-    index: int
-    parameters: tuple[float, float]
-    converged: bool
-    coefficients: dict[str, float] = field(default_factory=dict)
-
-
-@dataclass(frozen=True)
-class ManeuverCurve:
-    """A curve in two parameters as plain data (SI), what ``/curves/<name>`` stores."""
-
-    name: str
-    kind: str                      # LP, H or SAT-<limit event>
-    source: str                    # the source point, e.g. "main H 1 (elevator = 0.0623)"
-    parameter_names: tuple[str, str]
-    parameter_units: tuple[str, str]
-    parameters: np.ndarray         # (M, 2) SI
-    state_names: tuple[str, ...]
-    state_units: tuple[str, ...]
-    states: np.ndarray             # (M, n) SI
-    control_names: tuple[str, ...]
-    control_units: tuple[str, ...]
-    controls: np.ndarray           # (M, m) SI
-    output_names: tuple[str, ...]
-    output_units: tuple[str, ...]
-    outputs: np.ndarray            # (M, k) SI
-    eigenvalues: np.ndarray        # (M, n) complex
-    omega: np.ndarray              # (M,) rad/s on Hopf curves where κ > 0, else NaN
-    neutral_saddle: np.ndarray     # (M,) bool
-    special_mask: np.ndarray       # (M,) bool
-    special_points: tuple[CurvePoint, ...]
-    stop_reason: str
-    message: str
-    start_parameters: tuple[float, float] = (math.nan, math.nan)   # the source point's (SI)
-
-    def __len__(self) -> int:
-        return int(self.parameters.shape[0])
-
-    @property
-    def stable(self) -> np.ndarray:
-        return np.count_nonzero(self.eigenvalues.real > 0.0, axis=1) == 0
-
-    def special(self, kind: str | None = None) -> list[CurvePoint]:
-        return [p for p in self.special_points if kind is None or p.kind == kind]
 
 
 # -- the second parameter ---------------------------------------------------------------------

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -28,6 +28,7 @@ from airship_cli.continuation.periodic import (
 from airship_cli.errors import ConvergenceError
 from airship_cli.maneuver.problem import ManeuverProblem
 from airship_cli.maneuver.result import ContinuationResult, SpecialPointRecord
+from airship_cli.results.records_curves import ManeuverCycles, OpenLoopEquilibria  # the records, re-exported here
 
 # outputs reported per cycle (extremes), SI; climb_rate = V sin γ is derived here
 CYCLE_OUTPUTS = ("gamma", "mu", "turn_rate", "thrust", "power", "dynamic_pressure")
@@ -142,21 +143,6 @@ def cycles_from_hopf(mp: ManeuverProblem, hopf: SpecialPointRecord, settings: Cy
                               settings=settings, offset=offset, limits=cycle_limits(mp), progress=progress)
 
 
-@dataclass(frozen=True)
-class OpenLoopEquilibria:
-    """The equilibria the cycles surround: the branch of the fixed-controls equations through the
-    Hopf point in the same parameter, ordered by parameter arclength (SI; eigenvalues of the 8×8
-    Jacobian, descending real part; ``stable`` where none has a positive real part)."""
-
-    parameter: np.ndarray
-    states: np.ndarray
-    eigenvalues: np.ndarray
-    stable: np.ndarray
-
-    def __len__(self) -> int:
-        return int(np.asarray(self.parameter).shape[0])
-
-
 def _equilibrium_problem(mp: ManeuverProblem, cycle_problem: CycleProblem) -> Problem:
     field_ = cycle_problem.field
 
@@ -193,30 +179,6 @@ def equilibria_through(mp: ManeuverProblem, controls, x0, lam0: float, settings:
     parts.append((up.parameter[1:], up.states()[1:], up.eigenvalues[1:], up.stable[1:]))
     lam, x, ev, stable = (np.concatenate([p[i] for p in parts]) for i in range(4))
     return OpenLoopEquilibria(parameter=lam, states=x, eigenvalues=ev, stable=stable.astype(bool))
-
-
-@dataclass(frozen=True)
-class ManeuverCycles:
-    """A branch of cycles with what a file needs to read it: ``/cycles/<name>`` stores this.
-
-    ``source`` names the Hopf point (``"main:H1"``: the first Hopf point of branch main);
-    ``branch`` is the engine's :class:`CycleBranch` (SI, radians; profiles at normalised times);
-    ``controls`` (N, m) the fixed controls each cycle is flown at (the Hopf trim's, the swept one
-    at the cycle's parameter; none for a generic model): with a profile row, a flight's start."""
-
-    name: str
-    source: str
-    parameter_unit: str
-    state_units: tuple[str, ...]
-    output_units: tuple[str, ...]
-    branch: CycleBranch
-    control_names: tuple[str, ...] = ()
-    control_units: tuple[str, ...] = ()
-    controls: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
-    equilibria: OpenLoopEquilibria | None = None
-
-    def __len__(self) -> int:
-        return len(self.branch)
 
 
 _REF = re.compile(r"^(?:(?P<branch>[A-Za-z0-9_]+):)?H(?P<number>[1-9][0-9]*)?$")

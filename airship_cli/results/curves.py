@@ -17,8 +17,8 @@ from __future__ import annotations
 import h5py
 import numpy as np
 
-from airship_cli.maneuver.curves import CurvePoint, ManeuverCurve
-from airship_cli.results.hdf5 import _dataset, _named, _read_named, _strings, _text_list
+from airship_cli.results.h5io import dataset, read_named, strings, text_list, write_named
+from airship_cli.results.records_curves import CurvePoint, ManeuverCurve
 
 COEFFICIENTS = ("c", "a", "b", "l2", "omega", "omega1", "omega2")
 COEFFICIENT_UNITS = {"c": "1", "a": "1", "b": "1", "l2": "1", "omega": "rad/s", "omega1": "rad/s",
@@ -37,10 +37,10 @@ def write_curve(group: h5py.Group, curve: ManeuverCurve) -> None:
     group.attrs["stop_reason"] = curve.stop_reason
     group.attrs["message"] = curve.message
     group.attrs["start_parameters"] = np.asarray(curve.start_parameters, dtype=float)
-    _named(group, "parameters", curve.parameters, curve.parameter_names, curve.parameter_units)
+    write_named(group, "parameters", curve.parameters, curve.parameter_names, curve.parameter_units)
     for key in ("states", "controls", "outputs"):
         names, units = getattr(curve, f"{key[:-1]}_names"), getattr(curve, f"{key[:-1]}_units")
-        _named(group, key, np.asarray(getattr(curve, key), dtype=float).reshape(len(curve), len(names)),
+        write_named(group, key, np.asarray(getattr(curve, key), dtype=float).reshape(len(curve), len(names)),
                names, units)
     group.create_dataset("eigenvalues", data=np.asarray(curve.eigenvalues, dtype=complex))
     group.create_dataset("omega", data=np.asarray(curve.omega, dtype=float)).attrs["units"] = "rad/s"
@@ -51,12 +51,12 @@ def write_curve(group: h5py.Group, curve: ManeuverCurve) -> None:
 
 def _write_points(sp: h5py.Group, curve: ManeuverCurve) -> None:
     points = curve.special_points
-    sp.create_dataset("kind", data=_strings(p.kind for p in points))
-    sp.create_dataset("name", data=_strings(p.name for p in points))
+    sp.create_dataset("kind", data=strings(p.kind for p in points))
+    sp.create_dataset("name", data=strings(p.name for p in points))
     sp.create_dataset("index", data=np.array([p.index for p in points], dtype=np.int64))
     sp.create_dataset("converged", data=np.array([p.converged for p in points], dtype=bool))
     params = np.array([p.parameters for p in points], dtype=float).reshape(len(points), 2)
-    _named(sp, "parameters", params, curve.parameter_names, curve.parameter_units)
+    write_named(sp, "parameters", params, curve.parameter_names, curve.parameter_units)
     for key in COEFFICIENTS:
         values = [p.coefficients.get(key, np.nan) for p in points]
         sp.create_dataset(key, data=np.array(values, dtype=float)).attrs["units"] = COEFFICIENT_UNITS[key]
@@ -68,11 +68,11 @@ def read_curves(group: h5py.Group) -> dict[str, ManeuverCurve]:
 
 
 def read_curve(name: str, group: h5py.Group) -> ManeuverCurve:
-    parameters, pnames, punits = _read_named(group, "parameters")
+    parameters, pnames, punits = read_named(group, "parameters")
     rows = np.shape(parameters)[0]
     columns = {}
     for key in ("states", "controls", "outputs"):
-        data, names, units = _read_named(group, key)
+        data, names, units = read_named(group, key)
         single = key[:-1]
         columns.update({key: np.asarray(data, dtype=float).reshape(rows, len(names)),
                         f"{single}_names": names, f"{single}_units": units})
@@ -80,21 +80,21 @@ def read_curve(name: str, group: h5py.Group) -> ManeuverCurve:
         name=name, kind=str(group.attrs["kind"]), source=str(group.attrs["source"]),
         parameter_names=(pnames[0], pnames[1]), parameter_units=(punits[0], punits[1]),
         parameters=np.asarray(parameters, dtype=float).reshape(-1, 2), **columns,
-        eigenvalues=_dataset(group, "eigenvalues")[()], omega=_dataset(group, "omega")[()],
-        neutral_saddle=_dataset(group, "neutral_saddle")[()].astype(bool),
-        special_mask=_dataset(group, "special_mask")[()].astype(bool),
+        eigenvalues=dataset(group, "eigenvalues")[()], omega=dataset(group, "omega")[()],
+        neutral_saddle=dataset(group, "neutral_saddle")[()].astype(bool),
+        special_mask=dataset(group, "special_mask")[()].astype(bool),
         special_points=_read_points(group["special_points"]),
         stop_reason=str(group.attrs["stop_reason"]), message=str(group.attrs["message"]),
         start_parameters=tuple(float(v) for v in group.attrs.get("start_parameters", (np.nan, np.nan))))
 
 
 def _read_points(sp: h5py.Group) -> tuple[CurvePoint, ...]:
-    kinds = _text_list(_dataset(sp, "kind")[()])
+    kinds = text_list(dataset(sp, "kind")[()])
     count = len(kinds)
-    names = _text_list(_dataset(sp, "name")[()])
-    index, converged = _dataset(sp, "index")[()], _dataset(sp, "converged")[()]
-    params = _read_named(sp, "parameters")[0].reshape(count, 2)
-    coeff = {key: _dataset(sp, key)[()] for key in COEFFICIENTS if key in sp}
+    names = text_list(dataset(sp, "name")[()])
+    index, converged = dataset(sp, "index")[()], dataset(sp, "converged")[()]
+    params = read_named(sp, "parameters")[0].reshape(count, 2)
+    coeff = {key: dataset(sp, key)[()] for key in COEFFICIENTS if key in sp}
     return tuple(CurvePoint(kinds[i], names[i], int(index[i]), (float(params[i, 0]), float(params[i, 1])),
                             bool(converged[i]), {k: float(v[i]) for k, v in coeff.items() if np.isfinite(v[i])})
                  for i in range(count))

@@ -26,8 +26,8 @@ import h5py
 import numpy as np
 
 from airship_cli.continuation.periodic import CycleBranch, CycleSpecialPoint, CycleStopReason
-from airship_cli.maneuver.cycles import ManeuverCycles, OpenLoopEquilibria
-from airship_cli.results.hdf5 import _Corrupt, _dataset, _named, _read_named, _strings, _text_list
+from airship_cli.results.h5io import Corrupt, dataset, read_named, strings, text_list, write_named
+from airship_cli.results.records_curves import ManeuverCycles, OpenLoopEquilibria
 
 
 def write_cycles(group: h5py.Group, cycles: dict[str, ManeuverCycles]) -> None:
@@ -44,10 +44,10 @@ def write_cycle_branch(group: h5py.Group, record: ManeuverCycles) -> None:
     group.attrs["message"] = b.message
     group.attrs["ntst"], group.attrs["ncol"] = b.ntst, b.ncol
     group.attrs["trivial_tol"] = float(b.trivial_tol)
-    _named(group, "parameter", b.parameter, [b.parameter_name], [record.parameter_unit])
+    write_named(group, "parameter", b.parameter, [b.parameter_name], [record.parameter_unit])
     group.create_dataset("period", data=np.asarray(b.period, dtype=float)).attrs["units"] = "s"
     prof = group.create_dataset("profiles", data=np.asarray(b.profiles, dtype=float).reshape(N, -1, n))
-    prof.attrs["names"], prof.attrs["units"] = _strings(b.state_names), _strings(record.state_units)
+    prof.attrs["names"], prof.attrs["units"] = strings(b.state_names), strings(record.state_units)
     group.create_dataset("node_times", data=np.asarray(b.node_times, dtype=float)).attrs["units"] = "1"
     group.create_dataset("mesh", data=np.asarray(b.meshes, dtype=float)).attrs["units"] = "1"
     group.create_dataset("multipliers", data=np.asarray(b.multipliers, dtype=complex).reshape(N, n))
@@ -56,14 +56,14 @@ def write_cycle_branch(group: h5py.Group, record: ManeuverCycles) -> None:
     for key in ("stable", "feasible", "special_mask"):
         group.create_dataset(key, data=np.asarray(getattr(b, key), dtype=bool))
     for key in ("state_max", "state_min", "amplitude"):
-        _named(group, key, getattr(b, key), b.state_names, record.state_units)
+        write_named(group, key, getattr(b, key), b.state_names, record.state_units)
     k = len(b.output_names)
     for key in ("output_max", "output_min"):
-        _named(group, key, np.asarray(getattr(b, key), dtype=float).reshape(N, k), b.output_names,
-               record.output_units)
+        write_named(group, key, np.asarray(getattr(b, key), dtype=float).reshape(N, k), b.output_names,
+                    record.output_units)
     m = len(record.control_names)
-    _named(group, "controls", np.asarray(record.controls, dtype=float).reshape(N, m), record.control_names,
-           record.control_units)
+    write_named(group, "controls", np.asarray(record.controls, dtype=float).reshape(N, m), record.control_names,
+                record.control_units)
     _write_points(group.create_group("special_points"), record)
     if record.equilibria is not None:
         _write_equilibria(group.create_group("equilibria"), record)
@@ -71,8 +71,8 @@ def write_cycle_branch(group: h5py.Group, record: ManeuverCycles) -> None:
 
 def _write_equilibria(eq: h5py.Group, record: ManeuverCycles) -> None:
     e, names = record.equilibria, record.branch.state_names
-    _named(eq, "parameter", e.parameter, [record.branch.parameter_name], [record.parameter_unit])
-    _named(eq, "states", np.asarray(e.states, dtype=float).reshape(len(e), len(names)), names, record.state_units)
+    write_named(eq, "parameter", e.parameter, [record.branch.parameter_name], [record.parameter_unit])
+    write_named(eq, "states", np.asarray(e.states, dtype=float).reshape(len(e), len(names)), names, record.state_units)
     eq.create_dataset("eigenvalues", data=np.asarray(e.eigenvalues, dtype=complex).reshape(len(e), -1))
     eq.create_dataset("stable", data=np.asarray(e.stable, dtype=bool))
 
@@ -81,17 +81,17 @@ def _read_equilibria(group: h5py.Group) -> OpenLoopEquilibria | None:
     if "equilibria" not in group:
         return None
     eq = group["equilibria"]
-    parameter = _read_named(eq, "parameter")[0]
-    states = _read_named(eq, "states")[0]
+    parameter = read_named(eq, "parameter")[0]
+    states = read_named(eq, "states")[0]
     return OpenLoopEquilibria(parameter=np.asarray(parameter, dtype=float),
                               states=np.asarray(states, dtype=float).reshape(parameter.shape[0], -1),
-                              eigenvalues=_dataset(eq, "eigenvalues")[()],
-                              stable=_dataset(eq, "stable")[()].astype(bool))
+                              eigenvalues=dataset(eq, "eigenvalues")[()],
+                              stable=dataset(eq, "stable")[()].astype(bool))
 
 
 def _write_points(sp: h5py.Group, record: ManeuverCycles) -> None:
     points, n = record.branch.special_points, len(record.branch.state_names)
-    sp.create_dataset("kind", data=_strings(p.kind for p in points))
+    sp.create_dataset("kind", data=strings(p.kind for p in points))
     sp.create_dataset("index", data=np.array([p.index for p in points], dtype=np.int64))
     sp.create_dataset("converged", data=np.array([p.converged for p in points], dtype=bool))
     sp.create_dataset("parameter", data=np.array([p.parameter for p in points], dtype=float)).attrs["units"] = \
@@ -106,35 +106,35 @@ def read_cycles(group: h5py.Group) -> dict[str, ManeuverCycles]:
 
 
 def read_cycle_branch(name: str, group: h5py.Group) -> ManeuverCycles:
-    parameter, pnames, punits = _read_named(group, "parameter")
+    parameter, pnames, punits = read_named(group, "parameter")
     N = parameter.shape[0]
-    prof = _dataset(group, "profiles")
+    prof = dataset(group, "profiles")
     profiles = prof[()]
-    state_names, state_units = _text_list(prof.attrs["names"]), _text_list(prof.attrs["units"])
+    state_names, state_units = text_list(prof.attrs["names"]), text_list(prof.attrs["units"])
     if profiles.ndim != 3 or profiles.shape[0] != N or profiles.shape[2] != len(state_names):
-        raise _Corrupt(f"{prof.name} has shape {profiles.shape}, expected ({N}, nodes, {len(state_names)})")
-    smax = _read_named(group, "state_max")[0]
-    omax, onames, ounits = _read_named(group, "output_max")
+        raise Corrupt(f"{prof.name} has shape {profiles.shape}, expected ({N}, nodes, {len(state_names)})")
+    smax = read_named(group, "state_max")[0]
+    omax, onames, ounits = read_named(group, "output_max")
     stop = str(group.attrs["stop_reason"])
     try:
         reason = CycleStopReason(stop)
     except ValueError:
-        raise _Corrupt(f"{group.name} has an unknown stop_reason {stop!r}") from None
+        raise Corrupt(f"{group.name} has an unknown stop_reason {stop!r}") from None
     branch = CycleBranch(
-        parameter=parameter, period=_dataset(group, "period")[()], profiles=profiles,
-        meshes=_dataset(group, "mesh")[()], node_times=_dataset(group, "node_times")[()],
-        multipliers=_dataset(group, "multipliers")[()], trivial_error=_dataset(group, "trivial_error")[()],
-        n_unstable=_dataset(group, "n_unstable")[()], stable=_dataset(group, "stable")[()].astype(bool),
-        state_max=smax.reshape(N, -1), state_min=_read_named(group, "state_min")[0].reshape(N, -1),
+        parameter=parameter, period=dataset(group, "period")[()], profiles=profiles,
+        meshes=dataset(group, "mesh")[()], node_times=dataset(group, "node_times")[()],
+        multipliers=dataset(group, "multipliers")[()], trivial_error=dataset(group, "trivial_error")[()],
+        n_unstable=dataset(group, "n_unstable")[()], stable=dataset(group, "stable")[()].astype(bool),
+        state_max=smax.reshape(N, -1), state_min=read_named(group, "state_min")[0].reshape(N, -1),
         output_max=np.asarray(omax, dtype=float).reshape(N, len(onames)),
-        output_min=np.asarray(_read_named(group, "output_min")[0], dtype=float).reshape(N, len(onames)),
-        feasible=_dataset(group, "feasible")[()].astype(bool),
-        special_mask=_dataset(group, "special_mask")[()].astype(bool),
+        output_min=np.asarray(read_named(group, "output_min")[0], dtype=float).reshape(N, len(onames)),
+        feasible=dataset(group, "feasible")[()].astype(bool),
+        special_mask=dataset(group, "special_mask")[()].astype(bool),
         special_points=_read_points(group["special_points"]), stop_reason=reason,
         message=str(group.attrs["message"]), state_names=state_names, output_names=onames,
         parameter_name=pnames[0], ntst=int(group.attrs["ntst"]), ncol=int(group.attrs["ncol"]),
         trivial_tol=float(group.attrs.get("trivial_tol", 1e-8)))
-    controls, cnames, cunits = _read_named(group, "controls") if "controls" in group else (np.zeros((N, 0)), (), ())
+    controls, cnames, cunits = read_named(group, "controls") if "controls" in group else (np.zeros((N, 0)), (), ())
     return ManeuverCycles(name=name, source=str(group.attrs["source"]), parameter_unit=punits[0],
                           state_units=state_units, output_units=ounits, branch=branch, control_names=cnames,
                           control_units=cunits, controls=np.asarray(controls, dtype=float).reshape(N, len(cnames)),
@@ -142,9 +142,9 @@ def read_cycle_branch(name: str, group: h5py.Group) -> ManeuverCycles:
 
 
 def _read_points(sp: h5py.Group) -> list[CycleSpecialPoint]:
-    kinds = _text_list(_dataset(sp, "kind")[()])
-    index, converged = _dataset(sp, "index")[()], _dataset(sp, "converged")[()]
-    parameter, period = _dataset(sp, "parameter")[()], _dataset(sp, "period")[()]
-    mu = _dataset(sp, "multipliers")[()]
+    kinds = text_list(dataset(sp, "kind")[()])
+    index, converged = dataset(sp, "index")[()], dataset(sp, "converged")[()]
+    parameter, period = dataset(sp, "parameter")[()], dataset(sp, "period")[()]
+    mu = dataset(sp, "multipliers")[()]
     return [CycleSpecialPoint(kinds[i], int(index[i]), float(parameter[i]), float(period[i]), mu[i].copy(),
                               bool(converged[i])) for i in range(len(kinds))]

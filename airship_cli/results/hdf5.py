@@ -19,40 +19,36 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from airship_cli.errors import ResultFileError
 from airship_cli.maneuver.result import ContinuationResult, DesignMargin, SpecialPointRecord, TrimBranch
-from airship_cli.results.atomic import atomic_path
+from airship_cli.results.curves import read_curve, write_curve
+from airship_cli.results.cycles import read_cycle_branch, write_cycle_branch
+from airship_cli.results.h5io import (  # the shared conventions (the underscored names: for older importers)
+    EXTENDED_SCHEMA_VERSION,
+    READABLE_SCHEMA_VERSIONS,
+    SCHEMA_VERSION,
+    completeness,
+    open_result,
+    read_file,
+    write_file,
+)
+from airship_cli.results.h5io import Corrupt as _Corrupt
+from airship_cli.results.h5io import attr_text as _attr_text
+from airship_cli.results.h5io import check_rows as _check_rows
+from airship_cli.results.h5io import dataset as _dataset
+from airship_cli.results.h5io import read_named as _read_named
+from airship_cli.results.h5io import strings as _strings
+from airship_cli.results.h5io import text_list as _text_list
+from airship_cli.results.h5io import write_named as _named
 
-SCHEMA_VERSION = 1              # the base layout: files without /curves and /cycles (older readers read them)
-EXTENDED_SCHEMA_VERSION = 2     # files with /curves or /cycles
-READABLE_SCHEMA_VERSIONS = (SCHEMA_VERSION, EXTENDED_SCHEMA_VERSION)
+__all__ = ["EXTENDED_SCHEMA_VERSION", "KIND_CONTINUATION", "READABLE_SCHEMA_VERSIONS", "SCHEMA_VERSION",
+           "completeness", "open_result", "read_branch", "read_continuation", "read_result", "write_branch",
+           "write_result"]
+
 KIND_CONTINUATION = "continuation"
+OPTIONAL_GROUPS = ("cycles", "curves")          # written only when the run has them (schema version 2)
 
 _SP_FIELDS = ("kind", "name", "index", "parameter", "frequency", "period", "lyapunov", "precision",
               "converged", "n_unstable_before", "n_unstable_after")
-
-
-def _strings(values) -> np.ndarray:
-    return np.array([str(v) for v in values], dtype=h5py.string_dtype())
-
-
-def _named(group: h5py.Group, key: str, data: np.ndarray, names, units) -> None:
-    ds = group.create_dataset(key, data=np.asarray(data, dtype=float))
-    ds.attrs["names"] = _strings(names)
-    ds.attrs["units"] = _strings(units)
-
-
-def write_file_attrs(f: h5py.File, kind: str, scenario_name: str, scenario_yaml: str, vehicle_yaml: str,
-                     tool_version: str, created_utc: str, warnings=(),
-                     schema_version: int = SCHEMA_VERSION) -> None:
-    f.attrs["schema_version"] = schema_version
-    f.attrs["kind"] = kind
-    f.attrs["tool_version"] = tool_version
-    f.attrs["scenario_name"] = scenario_name
-    f.attrs["scenario_yaml"] = scenario_yaml
-    f.attrs["vehicle_yaml"] = vehicle_yaml
-    f.attrs["created_utc"] = created_utc
-    f.attrs["warnings"] = _strings(warnings)
 
 
 def _write_special_points(group: h5py.Group, branch: TrimBranch) -> None:
@@ -142,82 +138,14 @@ def write_branch(group: h5py.Group, branch: TrimBranch) -> None:
     group.attrs["elapsed_s"] = float(branch.elapsed_s)
 
 
-def write_members(result, path: str | Path, overwrite: bool, kind: str, group_name: str, members: dict,
-                  write_member, write_extra=None, schema_version: int = SCHEMA_VERSION) -> Path:
-    """Write a result file atomically: file attributes, then ``/<group_name>/<name>`` per member,
-    then ``write_extra(file)`` when given (more groups inside the same atomic write)."""
-    with atomic_path(path, overwrite) as tmp:
-        with h5py.File(tmp, "w") as f:
-            write_file_attrs(f, kind, result.scenario_name, result.scenario_text, result.vehicle_text,
-                             result.tool_version, result.created_utc, result.warnings, schema_version)
-            f.attrs["elapsed_s"] = float(result.elapsed_s)
-            f.attrs["complete"] = bool(getattr(result, "complete", True))
-            f.attrs["incomplete_reason"] = str(getattr(result, "incomplete_reason", ""))
-            group = f.create_group(group_name)
-            for name, member in members.items():
-                write_member(group.create_group(name), member)
-            if write_extra is not None:
-                write_extra(f)
-    return Path(path)
-
-
 def write_result(result: ContinuationResult, path: str | Path, overwrite: bool = False) -> Path:
     """Write a continuation result atomically (temporary file, then rename)."""
-    extra = None
-    if result.cycles or result.curves:
-        from airship_cli.results.curves import write_curves  # imports this module
-        from airship_cli.results.cycles import write_cycles  # imports this module
-
-        def extra(f: h5py.File) -> None:
-            if result.cycles:
-                write_cycles(f.create_group("cycles"), result.cycles)
-            if result.curves:
-                write_curves(f.create_group("curves"), result.curves)
-    version = EXTENDED_SCHEMA_VERSION if extra is not None else SCHEMA_VERSION
-    return write_members(result, path, overwrite, KIND_CONTINUATION, "branches", result.branches, write_branch,
-                         extra, version)
+    version = EXTENDED_SCHEMA_VERSION if result.cycles or result.curves else SCHEMA_VERSION
+    members = {"branches": result.branches, "cycles": result.cycles, "curves": result.curves}
+    return write_file(result, path, overwrite, KIND_CONTINUATION, members, WRITERS, version, OPTIONAL_GROUPS)
 
 
 # ---------------------------------------------------------------------------------------------
-
-
-def _text_list(values) -> tuple[str, ...]:
-    return tuple(v.decode() if isinstance(v, bytes) else str(v) for v in values)
-
-
-def _attr_text(obj, key: str, default: str = "") -> str:
-    value = obj.attrs.get(key, default)
-    return value.decode() if isinstance(value, bytes) else str(value)
-
-
-class _Corrupt(Exception):
-    """A result file's content contradicts its schema (turned into a ResultFileError by read_members)."""
-
-
-def _dataset(group: h5py.Group, key: str) -> h5py.Dataset:
-    obj = group[key]
-    if not isinstance(obj, h5py.Dataset):
-        raise _Corrupt(f"{obj.name} is a {type(obj).__name__.lower()}, expected a dataset")
-    return obj
-
-
-def _read_named(group: h5py.Group, key: str) -> tuple[np.ndarray, tuple[str, ...], tuple[str, ...]]:
-    ds = _dataset(group, key)
-    data, names, units = ds[()], _text_list(ds.attrs["names"]), _text_list(ds.attrs["units"])
-    width = 1 if np.ndim(data) == 1 else (np.shape(data)[1] if np.ndim(data) == 2 else None)
-    if width is None:
-        raise _Corrupt(f"{ds.name} has shape {np.shape(data)}, expected a table (rows, columns)")
-    if len(names) != width or len(units) != width:
-        raise _Corrupt(f"{ds.name} has {width} column(s) but {len(names)} names and {len(units)} units")
-    return data, names, units
-
-
-def _check_rows(group: h5py.Group, rows: int, columns: dict[str, np.ndarray]) -> None:
-    """Every column set of a branch or run has ``rows`` rows (the length of its parameter or time)."""
-    for key, data in columns.items():
-        if np.ndim(data) == 0 or np.shape(data)[0] != rows:
-            raise _Corrupt(f"{group.name}/{key} has shape {np.shape(data)}, expected {rows} row(s) "
-                           "like the other datasets of the group")
 
 
 def _read_special_points(group: h5py.Group) -> tuple[SpecialPointRecord, ...]:
@@ -273,113 +201,14 @@ def read_branch(name: str, group: h5py.Group) -> TrimBranch:
     )
 
 
-def _version_number(value) -> int | None:
-    """The integer schema version of an attribute value (None when it is missing or not an integer)."""
-    if value is None or isinstance(value, (str, bytes)) or np.asarray(value).dtype.kind not in "iuf" \
-            or np.ndim(value) != 0:
-        return None  # text ("1", "abc"), booleans and arrays are not a schema version
-    number = float(value)
-    return int(number) if number.is_integer() else None
+def read_continuation(path: str | Path) -> ContinuationResult:
+    """Read a continuation result file back into the objects `run_continuation` returns (its branches,
+    and its cycles and curves when it has them)."""
+    header, groups = read_file(path, KIND_CONTINUATION, READERS, OPTIONAL_GROUPS)
+    return ContinuationResult(**header, **groups)
 
 
-def open_result(path: str | Path, kind: str | None = None) -> h5py.File:
-    """Open a result file of ours for reading, checking its schema version (and kind)."""
-    path = Path(path)
-    if not path.is_file():
-        raise ResultFileError("result file not found", source=str(path))
-    try:
-        f = h5py.File(path, "r")
-    except OSError as exc:
-        raise ResultFileError(f"not an HDF5 file: {exc}", source=str(path)) from None
-    version = f.attrs.get("schema_version")
-    if _version_number(version) not in READABLE_SCHEMA_VERSIONS:
-        f.close()
-        shown = version.item() if isinstance(version, np.generic) else version
-        readable = " or ".join(str(v) for v in READABLE_SCHEMA_VERSIONS)
-        raise ResultFileError(f"not an airship result file of schema version {readable} "
-                              f"(found {shown!r})", source=str(path))
-    if kind is not None and _attr_text(f, "kind") != kind:
-        found = _attr_text(f, "kind")
-        f.close()
-        raise ResultFileError(f"expected a {kind} result, found a {found} result", source=str(path))
-    return f
-
-
-def read_members(path: str | Path, kind: str, group_name: str, read_member) -> tuple[dict, dict]:
-    """The file attributes every result kind shares, and ``/<group_name>/<name>`` read per member."""
-    with open_result(path, kind) as f:
-        try:
-            if group_name not in f:
-                raise KeyError(f"the /{group_name} group")
-            container = f[group_name]
-            if not isinstance(container, h5py.Group):
-                raise _Corrupt(f"/{group_name} is a dataset, expected a group")
-            # names first: h5py's items() generator holds h5py's global lock while suspended, and one
-            # abandoned by a failing read_member releases it (or not) whenever it is collected, on
-            # whatever thread that is: a corrupt file could then hang another thread's h5py call
-            names = list(container.keys())
-            members = {name: read_member(name, container[name]) for name in names}
-            header = dict(
-                scenario_name=_attr_text(f, "scenario_name"), scenario_text=_attr_text(f, "scenario_yaml"),
-                vehicle_text=_attr_text(f, "vehicle_yaml"), tool_version=_attr_text(f, "tool_version"),
-                created_utc=_attr_text(f, "created_utc"), warnings=_text_list(f.attrs.get("warnings", [])),
-                elapsed_s=float(f.attrs.get("elapsed_s", 0.0)),
-            )
-        except KeyError as exc:
-            missing = exc.args[0] if exc.args else exc
-            raise ResultFileError(f"incomplete result file: missing {missing}", source=str(path)) from None
-        except _Corrupt as exc:
-            raise ResultFileError(f"corrupt result file: {exc}", source=str(path)) from None
-        except (AttributeError, TypeError, ValueError, IndexError, OSError, RuntimeError) as exc:
-            raise ResultFileError(f"corrupt result file: {type(exc).__name__}: {exc}", source=str(path)) from None
-    return header, members
-
-
-def read_result(path: str | Path) -> ContinuationResult:
-    """Read a continuation result file back into the objects `run_continuation` returns."""
-    header, branches = read_members(path, KIND_CONTINUATION, "branches", read_branch)
-    complete, reason = completeness(path)
-    return ContinuationResult(branches=branches, complete=complete, incomplete_reason=reason,
-                              cycles=_read_cycles(path), curves=_read_curves(path), **header)
-
-
-def _read_curves(path: str | Path) -> dict:
-    """``/curves`` of a result file (:mod:`airship_cli.results.curves`), {} when absent."""
-    from airship_cli.results.curves import read_curves  # imports this module
-
-    return read_optional_group(path, "curves", read_curves)
-
-
-def _read_cycles(path: str | Path) -> dict:
-    """``/cycles`` of a result file (limit cycles, :mod:`airship_cli.results.cycles`), {} when absent."""
-    from airship_cli.results.cycles import read_cycles  # imports this module
-
-    return read_optional_group(path, "cycles", read_cycles)
-
-
-def read_optional_group(path: str | Path, name: str, reader) -> dict:
-    """``reader(/<name>)`` of a continuation result file, {} when the group is absent; a damaged group
-    is a :class:`ResultFileError` naming the file."""
-    with open_result(path, KIND_CONTINUATION) as f:
-        if name not in f:
-            return {}
-        try:
-            group = f[name]
-            if not isinstance(group, h5py.Group):
-                raise _Corrupt(f"/{name} is a dataset, expected a group")
-            return reader(group)
-        except KeyError as exc:
-            raise ResultFileError(f"incomplete result file: missing {exc.args[0] if exc.args else exc}",
-                                  source=str(path)) from None
-        except _Corrupt as exc:
-            raise ResultFileError(f"corrupt result file: {exc}", source=str(path)) from None
-        except (AttributeError, TypeError, ValueError, IndexError, OSError, RuntimeError) as exc:
-            raise ResultFileError(f"corrupt result file: {type(exc).__name__}: {exc}", source=str(path)) from None
-
-
-def completeness(path: str | Path) -> tuple[bool, str]:
-    """(complete, reason) of a result file: a run interrupted by Ctrl-C writes what it computed with
-    ``complete`` = False and ``incomplete_reason`` = "interrupted" (files without them are complete)."""
-    with open_result(path) as f:
-        complete = f.attrs.get("complete", True)
-        return bool(complete), _attr_text(f, "incomplete_reason") if not complete else ""
+read_result = read_continuation        # the name of older callers (results.read_result dispatches by kind)
+# the groups of a continuation file with the writer and the reader of one member of each
+WRITERS = {"branches": write_branch, "cycles": write_cycle_branch, "curves": write_curve}
+READERS = {"branches": read_branch, "cycles": read_cycle_branch, "curves": read_curve}

@@ -17,6 +17,11 @@ import math
 
 import numpy as np
 
+from airship_cli.model import STATE_NAMES
+from airship_cli.model.atmosphere import isa_density
+from airship_cli.results.records import METRIC_UNITS as METRIC_UNITS  # the metrics' units (re-export)
+from airship_cli.units import DEG
+
 TURN_MIN_HEADING_CHANGE = math.pi / 2
 MIN_TURN_RATE = 1e-6          # rad/s: slower than this a trim is straight (V/ψ̇ not reported)
 MAX_RADIUS = 1e7              # m: a branch turning wider than this counts as straight
@@ -25,11 +30,6 @@ DEPARTURE_V_FRACTION = 0.05   # ΔV threshold as a fraction of the trim airspeed
 DEPARTURE_ANGLE = math.radians(5.0)   # rad: Δα, Δβ, Δφ, Δθ threshold
 DEPARTURE_RATE = math.radians(1.0)    # rad/s: Δp, Δq, Δr threshold
 END_WINDOW = 0.1              # the fraction of the judged part, at its end, that decides a departure
-METRIC_UNITS = {
-    "duration": "s", "altitude_start": "m", "altitude_end": "m", "altitude_change": "m", "density_end": "kg/m^3",
-    "mean_airspeed": "m/s", "lateral_excursion": "m", "radius_measured": "m", "radius_trim": "m",
-    "radius_path": "m", "departure_max": "1", "departure_end": "1", "distance_end": "m",
-}
 
 
 def circle_fit(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
@@ -63,8 +63,6 @@ def measured_radius(t, states, t_start, t_end, settle_s) -> tuple[float, float]:
 
 def departure_scales(trim_states: np.ndarray) -> np.ndarray:
     """Per-state thresholds (SI) of the 8 dynamic states: a scaled deviation of 1 is the threshold."""
-    from airship_cli.model import STATE_NAMES
-
     scales = {"V": DEPARTURE_V_FRACTION * max(abs(float(trim_states[0])), 1.0), "p": DEPARTURE_RATE,
               "q": DEPARTURE_RATE, "r": DEPARTURE_RATE}
     return np.array([scales.get(name, DEPARTURE_ANGLE) for name in STATE_NAMES[:8]])
@@ -78,8 +76,6 @@ def scaled_deviation(states: np.ndarray, trim_states: np.ndarray) -> np.ndarray:
 
 def departure(states: np.ndarray, trim_states: np.ndarray) -> tuple[float, str]:
     """The largest scaled deviation from the trim over the samples and the state where it is."""
-    from airship_cli.model import STATE_NAMES
-
     if states.size == 0:
         return math.nan, ""
     dev = np.max(scaled_deviation(states, trim_states), axis=0)
@@ -113,8 +109,6 @@ def departure_note(peak: float, tail: float, state: str, settled: bool) -> str:
 def phase_metrics(t, states, y_start, y_end, t_start, t_end, settle_s, kind: str, trim=None,
                   schedule=None) -> tuple[dict[str, float], list[str]]:
     """Metrics (SI, see METRIC_UNITS) and notes of one phase."""
-    from airship_cli.model.atmosphere import isa_density
-
     every = np.vstack([y_start[None, :], states, y_end[None, :]])
     horizontal = np.hypot(every[:, 9] - y_start[9], every[:, 10] - y_start[10])
     m = {"duration": t_end - t_start, "altitude_start": -y_start[11], "altitude_end": -y_end[11],
@@ -170,9 +164,6 @@ def saturation_notes(names, fraction: np.ndarray) -> list[str]:
 
 def limit_notes(vehicle, states: np.ndarray) -> list[str]:
     """Where the flight leaves the vehicle's state limits (airspeed, α, β)."""
-    from airship_cli.model import STATE_NAMES
-    from airship_cli.units import DEG
-
     notes = []
     for name, (lo, hi) in vehicle.limits.states.items():
         if name not in STATE_NAMES or states.size == 0:

@@ -78,7 +78,7 @@ def test_an_interrupted_write_leaves_no_file(scenario, tmp_path, monkeypatch):
     from airship_cli.simulation import load_simulation, run_simulation
 
     result = run_simulation(load_simulation(scenario))
-    import airship_cli.results.hdf5_sim as sim_io
+    import airship_cli.results.simulation_file as sim_io
 
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
