@@ -13,9 +13,15 @@ from typing import Any
 
 import numpy as np
 
+from airship_cli import model
 from airship_cli.continuation import Event, Problem
+from airship_cli.continuation.problem import FD_CENTRAL_STEP
 from airship_cli.maneuver.constraints import SMOOTH_GAPS, Gap, output_gap
+from airship_cli.model import equations as eq
+from airship_cli.model.atmosphere import density_from_altitude
+from airship_cli.model.outputs import outputs as model_outputs
 from airship_cli.scenario import AirshipSystem, GenericSystem, Scenario
+from airship_cli.scenario.callables import ModelFunctionError, failure_text, where_text
 
 
 @dataclass(frozen=True)
@@ -54,8 +60,6 @@ class AirshipLayout:
         return controls
 
     def density_of(self, lam: Any) -> Any:
-        from airship_cli.model.atmosphere import density_from_altitude
-
         if self.parameter_kind == "density":
             return lam
         if self.parameter_kind == "altitude":
@@ -112,9 +116,6 @@ def _generic_problem(scenario: Scenario) -> ManeuverProblem:
 def _generic_jacobian(system: GenericSystem, params: dict, pname: str, residual):
     """[∂f/∂x | ∂f/∂λ] from the user's ``model.jacobian``: taken as is when it returns (n, n + 1); for
     (n, n) the λ column is a central difference of f (the engine's step, both sides in one batched call)."""
-    from airship_cli.continuation.problem import FD_CENTRAL_STEP
-    from airship_cli.scenario.callables import ModelFunctionError, failure_text, where_text
-
     n = len(system.state_names)
     user, reference = system.jacobian, system.jacobian_ref
 
@@ -165,8 +166,6 @@ def _bound_events(limit, value_of, stop_at=()):
 
 
 def _constraint_row(name: str, target: float, swept: bool) -> ConstraintRow:
-    from airship_cli import model
-
     if name in model.STATE_NAMES:
         return ConstraintRow(name, target, swept, state_index=model.STATE_NAMES.index(name))
     if name in SMOOTH_GAPS:
@@ -175,8 +174,6 @@ def _constraint_row(name: str, target: float, swept: bool) -> ConstraintRow:
 
 
 def _airship_layout(scenario: Scenario) -> AirshipLayout:
-    from airship_cli import model
-
     system: AirshipSystem = scenario.system
     controls = list(model.CONTROL_NAMES)
     base = np.zeros(len(controls))
@@ -209,12 +206,108 @@ def two_parameter_residual(layout: AirshipLayout, second: SecondSlot):
     return _airship_residual(layout, second)
 
 
-def _airship_residual(layout: AirshipLayout, second: SecondSlot | None = None):
-    """F(u, λ) = [f(x, controls, ρ), constraint gaps], the dynamics by one call of the compiled model on
-    all columns (real, or complex for the complex-step Jacobian); with ``second``, F(u, λ, μ)."""
-    from airship_cli.model import equations as eq
-    from airship_cli.model.atmosphere import density_from_altitude
+# the constraint rows the compiled trim equations know (model.equations.constraint_gap)
+_ROW_KINDS = {"gamma": eq.ROW_GAMMA, "mu": eq.ROW_MU, "turn_rate": eq.ROW_TURN_RATE,
+              "turn_radius": eq.ROW_TURN_RADIUS, "thrust": eq.ROW_THRUST, "power": eq.ROW_POWER}
 
+
+@dataclass(frozen=True)
+class TrimSpec:
+    """Where the packed column [u, λ (, μ)] enters the compiled trim equations (``eq.trim_*``)."""
+
+    pv: np.ndarray
+    base: np.ndarray    # (14 + rows,) model inputs and row targets that no unknown or parameter sets
+    slots: np.ndarray   # (M,) model input (< 14) or 14 + row of each packed entry
+    rows: np.ndarray    # (2, rows) kind (eq.ROW_*) and constrained state of each row
+
+
+def _parameter_slot(layout: AirshipLayout, kind: str, index: int) -> int | None:
+    if kind == "control":
+        return eq.N_STATES + index
+    if kind == "density":
+        return eq.N_INPUTS - 1
+    if kind == "constraint":
+        return eq.N_INPUTS + index
+    return None  # the altitude: ρ(h) is not part of the compiled trim equations
+
+
+def trim_spec(layout: AirshipLayout, second: SecondSlot | None = None) -> TrimSpec | None:
+    """The compiled form of the layout's residual, or None when a row is a non-smooth output, or a
+    parameter the altitude (those run :func:`_numpy_residual`)."""
+    if any(row.state_index is None and row.name not in _ROW_KINDS for row in layout.rows):
+        return None
+    swept = [i for i, row in enumerate(layout.rows) if row.swept]
+    first = _parameter_slot(layout, layout.parameter_kind, swept[0] if swept else layout.parameter_index)
+    slots = [*range(eq.N_STATES), *(eq.N_STATES + layout.free_index), first]
+    if second is not None:
+        slots.append(_parameter_slot(layout, second.kind, second.index))
+    if None in slots:
+        return None
+    rows = np.array([[eq.ROW_STATE if row.state_index is not None else _ROW_KINDS[row.name] for row in layout.rows],
+                     [row.state_index or 0 for row in layout.rows]], dtype=np.int64).reshape(2, -1)
+    base = np.zeros(eq.N_INPUTS + len(layout.rows))
+    base[eq.N_STATES:eq.N_STATES + eq.N_CONTROLS] = layout.base_controls
+    base[eq.N_INPUTS - 1] = layout.density if layout.density is not None else 0.0
+    base[eq.N_INPUTS:] = [row.target for row in layout.rows]
+    return TrimSpec(eq.pack(layout.vehicle.params), base, np.array(slots, dtype=np.int64), rows)
+
+
+def _airship_residual(layout: AirshipLayout, second: SecondSlot | None = None):
+    """F(u, λ) = [f(x, controls, ρ), constraint gaps] (with ``second``, F(u, λ, μ)) of one point or of
+    columns, real or complex: the compiled trim equations where the layout has a :func:`trim_spec`."""
+    spec = trim_spec(layout, second)
+    return _numpy_residual(layout, second) if spec is None else _compiled_residual(spec, second is not None)
+
+
+def _compiled_residual(spec: TrimSpec, two: bool):
+    """The residual by one call of ``eq.trim_point`` (one real point) or ``eq.trim_columns``."""
+    pv, base, slots, rows = spec.pv, spec.base, spec.slots, spec.rows
+    point, columns = eq.trim_point, eq.trim_columns
+    M = slots.size
+    N = M - 1 - two
+    float_ = np.dtype(float)
+
+    def residual(u: np.ndarray, lam: Any, mu: Any = 0.0) -> np.ndarray:
+        if u.ndim == 1 and u.dtype == float_ and isinstance(lam, float) and isinstance(mu, float):
+            p = np.empty(M)
+            p[:N] = u
+            p[N] = lam
+            if two:
+                p[N + 1] = mu
+            return point(pv, base, slots, rows, p)
+        trailing = u.shape[1:]
+        u2 = u.reshape(N, -1)
+        dtype = float_ if np.result_type(u, lam, mu, float) == float_ else np.dtype(complex)
+        P = np.empty((M, u2.shape[1]), dtype=dtype)
+        P[:N] = u2
+        P[N] = np.reshape(lam, -1)
+        if two:
+            P[N + 1] = np.reshape(mu, -1)
+        out = np.empty((N, u2.shape[1]), dtype=dtype)
+        columns(pv, base, slots, rows, P, out)
+        return out.reshape((N,) + trailing)
+
+    return residual
+
+
+def _compiled_jacobian(spec: TrimSpec):
+    """[∂F/∂u | ∂F/∂λ] at one point by ``eq.trim_jacobian`` (complex step inside the kernel)."""
+    pv, base, slots, rows = spec.pv, spec.base, spec.slots, spec.rows
+    jac = eq.trim_jacobian
+    M = slots.size
+
+    def jacobian(u: np.ndarray, lam: float) -> np.ndarray:
+        p = np.empty(M)
+        p[:-1] = u
+        p[-1] = lam
+        return jac(pv, base, slots, rows, p, M)
+
+    return jacobian
+
+
+def _numpy_residual(layout: AirshipLayout, second: SecondSlot | None = None):
+    """:func:`_airship_residual` assembled with numpy: the dynamics by one call of the compiled model on
+    all columns, the constraint rows by their numpy gaps (any row, and the altitude as a parameter)."""
     vehicle = layout.vehicle
     rows = layout.rows
     pv = eq.pack(vehicle.params)
@@ -272,12 +365,14 @@ def complex_step_jacobian(residual):
 
 
 def _airship_problem(scenario: Scenario) -> ManeuverProblem:
-    from airship_cli import model
-
     layout = _airship_layout(scenario)
     names = tuple(model.STATE_NAMES) + tuple(scenario.free)
-    residual = _airship_residual(layout)
-    jacobian = complex_step_jacobian(residual) if layout.complex_step_safe else None
+    spec = trim_spec(layout)
+    if spec is None:
+        residual = _numpy_residual(layout)
+        jacobian = complex_step_jacobian(residual) if layout.complex_step_safe else None
+    else:
+        residual, jacobian = _compiled_residual(spec, False), _compiled_jacobian(spec)
     problem = Problem(residual=residual, n_unknowns=len(names), n_states=layout.n_states, jacobian=jacobian,
                       batched=True, unknown_names=names, parameter_name=scenario.parameter.name)
     events = tuple(_limit_events_airship(scenario, layout))
@@ -286,8 +381,6 @@ def _airship_problem(scenario: Scenario) -> ManeuverProblem:
 
 def _limit_events_airship(scenario: Scenario, layout: AirshipLayout):
     """Saturation events for limits on freed controls, states and outputs (not fixed controls)."""
-    from airship_cli import model
-
     states, outputs_ = model.STATE_NAMES, model.OUTPUT_NAMES
     for limit in scenario.limits:
         name = limit.quantity.name
@@ -302,7 +395,7 @@ def _limit_events_airship(scenario: Scenario, layout: AirshipLayout):
 
             def value(u, lam, i=index):
                 x, c, rho = layout.split(u, lam)
-                return float(model.outputs(x, c, rho, layout.vehicle)[i])
+                return float(model_outputs(x, c, rho, layout.vehicle)[i])
 
             yield from _bound_events(limit, value, scenario.stop_at)
 

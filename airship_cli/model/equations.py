@@ -31,7 +31,7 @@ import numpy as np
 from numba import njit
 from numba.extending import register_jitable
 
-from airship_cli.model.names import N_CONTROLS, N_INPUTS, N_STATES
+from airship_cli.model.names import N_CONTROLS, N_INPUTS, N_STATES  # noqa: F401 (eq.N_CONTROLS: the table's)
 from airship_cli.model.params import AERO_DERIVATIVES, Params
 
 PARAM_NAMES = tuple(f.name for f in fields(Params))
@@ -397,3 +397,86 @@ def wind_angle_columns(alpha, beta, phi, theta, out):
     constraint rows of the constrained problems."""
     for j in range(alpha.size):
         out[0, j], out[1, j], out[2, j] = wind_angles(alpha[j], beta[j], phi[j], theta[j])
+
+
+# --- trims: the 8 state equations and the constraint rows, on packed columns -----------------------
+#
+# A trim's unknowns and parameters are the entries of a packed column p (length M). The spec places
+# each entry: ``slots[m]`` < 14 is a model input (8 states, 5 controls, density), 14 + i the target of
+# constraint row i; ``base`` (14 + rows) holds the inputs and targets that no entry sets. Row i is
+# ``rows[0, i]`` (a ROW_* kind) on state ``rows[1, i]`` (ROW_STATE only). The result is
+# [ẋ (8), the rows' gaps]; a pointwise, complex-step safe function of p.
+
+ROW_STATE, ROW_GAMMA, ROW_MU, ROW_TURN_RATE, ROW_TURN_RADIUS, ROW_THRUST, ROW_POWER = range(7)
+
+
+@register_jitable
+def constraint_gap(pv, kind, state, v, target):
+    """The gap of one constraint row at the inputs ``v`` [8 states, 5 controls, density]: a state
+    minus its target, sin γ − sin γ_t, cos γ sin(μ − μ_t) (as cos γ sin μ cos μ_t − cos γ cos μ sin μ_t),
+    ψ̇ − ψ̇_t, V cos γ − R_t ψ̇ (a turn radius R_t), T − T_t, T·V − P_t."""
+    if kind == ROW_STATE:
+        return v[state] - target
+    if kind == ROW_THRUST:
+        return thrust(pv, v[8], v[0]) - target
+    if kind == ROW_POWER:
+        return thrust(pv, v[8], v[0]) * v[0] - target
+    if kind == ROW_TURN_RATE:
+        return turn_rate(v[4], v[5], v[6], v[7]) - target
+    sin_gamma, cg_smu, cg_cmu = wind_angles(v[1], v[2], v[6], v[7])
+    if kind == ROW_GAMMA:
+        return sin_gamma - (np.sin(target.real) if target.imag == 0.0 else np.sin(target))
+    if kind == ROW_MU:
+        if target.imag == 0.0:   # a real target (as the numpy gaps take it): real cos and sin
+            return cg_smu * np.cos(target.real) - cg_cmu * np.sin(target.real)
+        return cg_smu * np.cos(target) - cg_cmu * np.sin(target)
+    return v[0] * np.sqrt(cg_smu * cg_smu + cg_cmu * cg_cmu) - target * turn_rate(v[4], v[5], v[6], v[7])
+
+
+@register_jitable
+def _trim_column(pv, base, slots, rows, P, j, v, out):
+    for i in range(base.size):
+        v[i] = base[i]
+    for m in range(slots.size):
+        v[slots[m]] = P[m, j]
+    f = rates(pv, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13])
+    for i in range(N_STATES):
+        out[i, j] = f[i]
+    for i in range(rows.shape[1]):
+        out[N_STATES + i, j] = constraint_gap(pv, rows[0, i], rows[1, i], v, v[N_INPUTS + i])
+
+
+@njit(cache=True)
+def trim_columns(pv, base, slots, rows, P, out):
+    """out[:, j] = [ẋ, gaps] (8 + rows) of the packed column P[:, j] (P (M, K), float or complex)."""
+    v = np.empty(base.size, dtype=P.dtype)
+    for j in range(P.shape[1]):
+        _trim_column(pv, base, slots, rows, P, j, v, out)
+
+
+@njit(cache=True)
+def trim_point(pv, base, slots, rows, p):
+    """[ẋ, gaps] of one real packed column p (M,)."""
+    out = np.empty((N_STATES + rows.shape[1], 1))
+    v = np.empty(base.size)
+    _trim_column(pv, base, slots, rows, p.reshape(p.size, 1), 0, v, out)
+    return out[:, 0]
+
+
+@njit(cache=True)
+def trim_jacobian(pv, base, slots, rows, p, n_dirs):
+    """∂[ẋ, gaps]/∂p[:n_dirs] ((8 + rows, n_dirs)) at one real packed column p: complex step, exact to
+    rounding (one complex evaluation per direction)."""
+    out = np.empty((N_STATES + rows.shape[1], n_dirs))
+    f = np.empty((N_STATES + rows.shape[1], 1), dtype=np.complex128)
+    Z = np.empty((p.size, 1), dtype=np.complex128)
+    v = np.empty(base.size, dtype=np.complex128)
+    for m in range(p.size):
+        Z[m, 0] = p[m]
+    for k in range(n_dirs):
+        Z[k, 0] = p[k] + 1j * COMPLEX_STEP
+        _trim_column(pv, base, slots, rows, Z, 0, v, f)
+        for i in range(f.shape[0]):
+            out[i, k] = f[i, 0].imag / COMPLEX_STEP
+        Z[k, 0] = p[k]
+    return out
