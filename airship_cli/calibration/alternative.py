@@ -13,6 +13,9 @@ import math
 
 import numpy as np
 
+from airship_cli.calibration.paper import compare
+from airship_cli.model import load_vehicle
+
 ALTERNATIVE_VEHICLE = "stratospheric_gertler_fins"
 FLIGHT_ITEMS = ("simulated_turn_radius", "helical_climb_excursion")     # rows only the default can have
 DEG = math.pi / 180.0
@@ -22,9 +25,6 @@ def alternative_comparison(cmp):
     """The comparison of the alternative vehicle (run once, kept on ``cmp``)."""
     alt = getattr(cmp, "alternative", None)
     if alt is None:
-        from airship_cli.calibration.paper import compare
-        from airship_cli.model import load_vehicle
-
         alt = compare(vehicle=load_vehicle(ALTERNATIVE_VEHICLE), simulate=False)
         cmp.alternative = alt
     return alt

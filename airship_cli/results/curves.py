@@ -17,7 +17,19 @@ from __future__ import annotations
 import h5py
 import numpy as np
 
-from airship_cli.results.h5io import dataset, read_named, strings, text_list, write_named
+from airship_cli.results.h5io import (
+    Attr,
+    Column,
+    Layout,
+    Table,
+    dataset,
+    read_named,
+    read_record,
+    text_list,
+    write_named,
+    write_record,
+    write_strings,
+)
 from airship_cli.results.records_curves import CurvePoint, ManeuverCurve
 
 COEFFICIENTS = ("c", "a", "b", "l2", "omega", "omega1", "omega2")
@@ -31,28 +43,26 @@ def write_curves(group: h5py.Group, curves: dict[str, ManeuverCurve]) -> None:
         write_curve(group.create_group(name), curve)
 
 
+# a curve's group (besides its special points and start): its points, their stability and where it ends
+CURVE_LAYOUT = Layout(
+    tables=(Table("parameters", "parameter_names", "parameter_units"),
+            Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
+            Table("outputs", "output_names", "output_units")),
+    columns=(Column("eigenvalues", complex), Column("omega", float, "rad/s"), Column("neutral_saddle", bool),
+             Column("special_mask", bool)),
+    attrs=(Attr("kind"), Attr("source"), Attr("stop_reason"), Attr("message")))
+
+
 def write_curve(group: h5py.Group, curve: ManeuverCurve) -> None:
-    group.attrs["kind"] = curve.kind
-    group.attrs["source"] = curve.source
-    group.attrs["stop_reason"] = curve.stop_reason
-    group.attrs["message"] = curve.message
+    write_record(group, curve, CURVE_LAYOUT)
     group.attrs["start_parameters"] = np.asarray(curve.start_parameters, dtype=float)
-    write_named(group, "parameters", curve.parameters, curve.parameter_names, curve.parameter_units)
-    for key in ("states", "controls", "outputs"):
-        names, units = getattr(curve, f"{key[:-1]}_names"), getattr(curve, f"{key[:-1]}_units")
-        write_named(group, key, np.asarray(getattr(curve, key), dtype=float).reshape(len(curve), len(names)),
-               names, units)
-    group.create_dataset("eigenvalues", data=np.asarray(curve.eigenvalues, dtype=complex))
-    group.create_dataset("omega", data=np.asarray(curve.omega, dtype=float)).attrs["units"] = "rad/s"
-    group.create_dataset("neutral_saddle", data=np.asarray(curve.neutral_saddle, dtype=bool))
-    group.create_dataset("special_mask", data=np.asarray(curve.special_mask, dtype=bool))
     _write_points(group.create_group("special_points"), curve)
 
 
 def _write_points(sp: h5py.Group, curve: ManeuverCurve) -> None:
     points = curve.special_points
-    sp.create_dataset("kind", data=strings(p.kind for p in points))
-    sp.create_dataset("name", data=strings(p.name for p in points))
+    write_strings(sp, "kind", (p.kind for p in points))
+    write_strings(sp, "name", (p.name for p in points))
     sp.create_dataset("index", data=np.array([p.index for p in points], dtype=np.int64))
     sp.create_dataset("converged", data=np.array([p.converged for p in points], dtype=bool))
     params = np.array([p.parameters for p in points], dtype=float).reshape(len(points), 2)
@@ -68,23 +78,12 @@ def read_curves(group: h5py.Group) -> dict[str, ManeuverCurve]:
 
 
 def read_curve(name: str, group: h5py.Group) -> ManeuverCurve:
-    parameters, pnames, punits = read_named(group, "parameters")
-    rows = np.shape(parameters)[0]
-    columns = {}
-    for key in ("states", "controls", "outputs"):
-        data, names, units = read_named(group, key)
-        single = key[:-1]
-        columns.update({key: np.asarray(data, dtype=float).reshape(rows, len(names)),
-                        f"{single}_names": names, f"{single}_units": units})
+    fields = read_record(group, CURVE_LAYOUT)
+    fields["parameters"] = np.asarray(fields["parameters"], dtype=float).reshape(-1, 2)
+    fields["parameter_names"], fields["parameter_units"] = tuple(fields["parameter_names"][:2]), \
+        tuple(fields["parameter_units"][:2])
     return ManeuverCurve(
-        name=name, kind=str(group.attrs["kind"]), source=str(group.attrs["source"]),
-        parameter_names=(pnames[0], pnames[1]), parameter_units=(punits[0], punits[1]),
-        parameters=np.asarray(parameters, dtype=float).reshape(-1, 2), **columns,
-        eigenvalues=dataset(group, "eigenvalues")[()], omega=dataset(group, "omega")[()],
-        neutral_saddle=dataset(group, "neutral_saddle")[()].astype(bool),
-        special_mask=dataset(group, "special_mask")[()].astype(bool),
-        special_points=_read_points(group["special_points"]),
-        stop_reason=str(group.attrs["stop_reason"]), message=str(group.attrs["message"]),
+        name=name, **fields, special_points=_read_points(group["special_points"]),
         start_parameters=tuple(float(v) for v in group.attrs.get("start_parameters", (np.nan, np.nan))))
 
 

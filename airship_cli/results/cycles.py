@@ -26,7 +26,7 @@ import h5py
 import numpy as np
 
 from airship_cli.continuation.periodic import CycleBranch, CycleSpecialPoint, CycleStopReason
-from airship_cli.results.h5io import Corrupt, dataset, read_named, strings, text_list, write_named
+from airship_cli.results.h5io import Corrupt, dataset, read_named, strings, text_list, write_named, write_strings
 from airship_cli.results.records_curves import ManeuverCycles, OpenLoopEquilibria
 
 
@@ -91,7 +91,7 @@ def _read_equilibria(group: h5py.Group) -> OpenLoopEquilibria | None:
 
 def _write_points(sp: h5py.Group, record: ManeuverCycles) -> None:
     points, n = record.branch.special_points, len(record.branch.state_names)
-    sp.create_dataset("kind", data=strings(p.kind for p in points))
+    write_strings(sp, "kind", (p.kind for p in points))
     sp.create_dataset("index", data=np.array([p.index for p in points], dtype=np.int64))
     sp.create_dataset("converged", data=np.array([p.converged for p in points], dtype=bool))
     sp.create_dataset("parameter", data=np.array([p.parameter for p in points], dtype=float)).attrs["units"] = \

@@ -18,12 +18,16 @@ import h5py
 import numpy as np
 
 from airship_cli.results.h5io import (
-    attr_text,
+    Attr,
+    Column,
+    Layout,
+    Table,
     read_file,
-    read_named,
+    read_record,
     text_list,
+    write_column,
     write_file,
-    write_named,
+    write_record,
     write_strings,
 )
 from airship_cli.results.records import METRIC_UNITS, PhaseRecord, SimulationResult, SimulationRun
@@ -31,14 +35,16 @@ from airship_cli.results.records import METRIC_UNITS, PhaseRecord, SimulationRes
 KIND_SIMULATION = "simulation"
 
 
+# a run's group (besides its phases and summary): the samples, with names and units, and its verdict
+RUN_LAYOUT = Layout(
+    tables=(Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
+            Table("outputs", "output_names", "output_units")),
+    columns=(Column("time", float, "s"),),
+    attrs=(Attr("status", str, "ok"), Attr("message", str, "")))
+
+
 def _write_run(group: h5py.Group, run: SimulationRun) -> None:
-    ds = group.create_dataset("time", data=np.asarray(run.time, dtype=float))
-    ds.attrs["units"] = "s"
-    write_named(group, "states", run.states, run.state_names, run.state_units)
-    write_named(group, "controls", run.controls.reshape(len(run), len(run.control_names)), run.control_names,
-                run.control_units)
-    write_named(group, "outputs", run.outputs.reshape(len(run), len(run.output_names)), run.output_names,
-                run.output_units)
+    write_record(group, run, RUN_LAYOUT)
     phases = group.create_group("phases")
     write_strings(phases, "name", (p.name for p in run.phases))
     write_strings(phases, "kind", (p.kind for p in run.phases))
@@ -49,8 +55,7 @@ def _write_run(group: h5py.Group, run: SimulationRun) -> None:
     phases.create_dataset("note_phase", data=np.array([i for i, p in enumerate(run.phases) for _ in p.notes],
                                                       dtype=np.int64))
     for key in ("t_start", "t_end"):
-        d = phases.create_dataset(key, data=np.array([getattr(p, key) for p in run.phases], dtype=float))
-        d.attrs["units"] = "s"
+        write_column(phases, key, [getattr(p, key) for p in run.phases], "s")
     metrics = phases.create_group("metrics")
     for key in dict.fromkeys(k for p in run.phases for k in p.metrics):
         d = metrics.create_dataset(key, data=np.array([p.metrics.get(key, np.nan) for p in run.phases], float))
@@ -58,8 +63,6 @@ def _write_run(group: h5py.Group, run: SimulationRun) -> None:
     summary = group.create_group("summary")
     for key, value in run.metrics.items():
         summary.create_dataset(key, data=float(value)).attrs["units"] = _unit_of(key)
-    group.attrs["status"] = run.status
-    group.attrs["message"] = run.message
 
 
 def _unit_of(key: str) -> str:
@@ -73,9 +76,7 @@ def write_simulation(result: SimulationResult, path: str | Path, overwrite: bool
 
 
 def _read_run(name: str, group: h5py.Group) -> SimulationRun:
-    states, snames, sunits = read_named(group, "states")
-    controls, cnames, cunits = read_named(group, "controls")
-    outputs, onames, ounits = read_named(group, "outputs")
+    fields = read_record(group, RUN_LAYOUT)
     ph = group["phases"]
     count = ph["name"].shape[0]
     status = text_list(ph["status"][()]) if "status" in ph else ("ok",) * count
@@ -89,11 +90,7 @@ def _read_run(name: str, group: h5py.Group) -> SimulationRun:
             text_list(ph["name"][()]), text_list(ph["kind"][()]), ph["t_start"][()], ph["t_end"][()],
             text_list(ph["end_reason"][()]), status, notes, strict=True)))
     summary = {key: float(group["summary"][key][()]) for key in group["summary"]} if "summary" in group else {}
-    return SimulationRun(name=name, time=group["time"][()], state_names=snames, state_units=sunits,
-                         states=states, control_names=cnames, control_units=cunits, controls=controls,
-                         output_names=onames, output_units=ounits, outputs=outputs, phases=phases,
-                         status=attr_text(group, "status", "ok"), message=attr_text(group, "message"),
-                         metrics=summary)
+    return SimulationRun(name=name, **fields, phases=phases, metrics=summary)
 
 
 def _read_notes(ph: h5py.Group, count: int) -> list[tuple[str, ...]]:
