@@ -2,7 +2,7 @@
 
 A simulation scenario (``kind: simulation``) names an initial trim and a sequence of phases (hold,
 switch to another trim, follow a control schedule) with end conditions; :func:`run_simulation` flies
-them with one ``solve_ivp`` call per phase and returns a :class:`SimulationResult`.
+them with one solver run per phase and returns a :class:`SimulationResult`.
 """
 
 from airship_cli.lazy import lazy_exports

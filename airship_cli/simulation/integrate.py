@@ -1,5 +1,5 @@
-"""One phase = one ``scipy.integrate.solve_ivp`` call (one per gust window, see below), with terminal
-events for its end conditions.
+"""One phase = one solver run (``stepping.solve``: solve_ivp's step loop; one run per gust window, see
+below), with terminal events for its end conditions.
 
 Besides the phase's own end conditions, safety events stop a flight that leaves the model's domain
 (airspeed below 0.5 m/s, |α|, |β|, |θ| or |φ| above 80°, altitude outside the standard atmosphere); such a
@@ -16,7 +16,7 @@ Output samples lie on the global grid ``k / sample_rate_hz``; each phase emits t
 so consecutive phases neither drop nor repeat a sample at their boundary.
 
 With gusts the step bound ``duration / 8`` applies only inside the gust windows: the phase is then
-integrated in pieces split at the window edges, each piece one ``solve_ivp`` call with its own bound.
+integrated in pieces split at the window edges, each piece one solver run with its own bound.
 """
 
 from __future__ import annotations
@@ -27,18 +27,20 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
+from airship_cli.model import OUTPUT_NAMES, outputs
 from airship_cli.model.atmosphere import isa_density
+from airship_cli.model.names import ALPHA, BETA, PHI, STATE12_NAMES, THETA, Z_E, V
+from airship_cli.simulation import stepping
 from airship_cli.simulation.spec import EndCondition, Integrator
+from airship_cli.simulation.stepping import Bounds
 
 MIN_AIRSPEED = 0.5
 MAX_ANGLE = math.radians(80.0)
 ALTITUDE_RANGE = (-900.0, 85_000.0)
 START_TOLERANCE = 1e-9     # |q − value| ≤ this · max(1, |value|) (SI): the flight starts at the end value
 GRID_TOLERANCE = 1e-9      # in output steps: a grid time this close to a phase end belongs to that phase
-_STATE_INDEX = {n: i for i, n in enumerate(("V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi",
-                                            "x_E", "y_E", "z_E"))}
+_STATE_INDEX = {n: i for i, n in enumerate(STATE12_NAMES)}
 
 
 INTERRUPTED = "interrupted (Ctrl-C)"
@@ -61,16 +63,14 @@ def quantity_function(name: str, law, vehicle):
         i = _STATE_INDEX[name]
         return lambda t, y: y[i]
     if name == "altitude":
-        return lambda t, y: -y[11]
+        return lambda t, y: -y[Z_E]
     if name == "density":
-        return lambda t, y: isa_density(-y[11])
-    from airship_cli.model import OUTPUT_NAMES, outputs
-
+        return lambda t, y: isa_density(-y[Z_E])
     k = OUTPUT_NAMES.index(name)
 
     def value(t, y):
-        rho = isa_density(-y[11])
-        return float(outputs(y[:8], np.array(law(t, -y[11], rho)), rho, vehicle)[k])
+        rho = isa_density(-y[Z_E])
+        return float(outputs(y[:8], np.array(law(t, -y[Z_E], rho)), rho, vehicle)[k])
 
     return value
 
@@ -162,26 +162,28 @@ def stop_event(stop: threading.Event, t0: float):
     return _latch_event(stop.is_set, t0)
 
 
-def safety_events():
+def safety_bounds() -> tuple[Bounds, list[str]]:
+    """The model's domain as terminal bounds ``y[i]·sign − offset`` (one compiled check per step) and
+    their labels."""
     lo, hi = ALTITUDE_RANGE
-    events = [_event(lambda t, y: y[0] - MIN_AIRSPEED, -1.0),
-              _event(lambda t, y: -y[11] - lo, -1.0), _event(lambda t, y: -y[11] - hi, 1.0)]
-    labels = ["airspeed below 0.5 m/s", "altitude below -900 m", "altitude above 85 km"]
-    for i, name in ((1, "alpha"), (2, "beta"), (6, "phi"), (7, "theta")):
-        events += [_event(lambda t, y, i=i: y[i] - MAX_ANGLE, 1.0), _event(lambda t, y, i=i: y[i] + MAX_ANGLE, -1.0)]
-        labels += [f"|{name}| above 80 deg (the model's domain)"] * 2
-    return events, labels
+    rows = [(V, 1.0, MIN_AIRSPEED, -1.0, "airspeed below 0.5 m/s"),
+            (Z_E, -1.0, lo, -1.0, "altitude below -900 m"), (Z_E, -1.0, hi, 1.0, "altitude above 85 km")]
+    for i, name in ((ALPHA, "alpha"), (BETA, "beta"), (PHI, "phi"), (THETA, "theta")):
+        label = f"|{name}| above 80 deg (the model's domain)"
+        rows += [(i, 1.0, MAX_ANGLE, 1.0, label), (i, 1.0, -MAX_ANGLE, -1.0, label)]
+    index, sign, offset, direction, labels = zip(*rows, strict=True)
+    bounds = Bounds(np.array(index, np.int64), np.array(sign, float), np.array(offset, float),
+                    np.array(direction, float))
+    return bounds, list(labels)
 
 
 def outside_domain(t: float, y: np.ndarray) -> str | None:
     """Which safety bound (label) the state is already beyond, or None inside the model's domain."""
     if not np.all(np.isfinite(y)):
         return "the state is not finite"
-    for event, label in zip(*safety_events(), strict=True):
-        g = event(t, y)
-        if g * event.direction > 0.0:       # beyond the bound on the side its crossing leads to
-            return label
-    return None
+    bounds, labels = safety_bounds()
+    beyond = bounds.values(np.asarray(y, float)) * bounds.direction > 0.0   # on the side its crossing leads to
+    return labels[int(np.argmax(beyond))] if beyond.any() else None
 
 
 def sample_grid(first: int, t0: float, t_stop: float, dt: float) -> np.ndarray:
@@ -221,12 +223,14 @@ def integrate_phase(rhs, t0: float, y0: np.ndarray, conditions: tuple[EndConditi
         return PhaseRun(t_eval[:1] if keep else np.zeros(0), y0[None, :] if keep else np.zeros((0, 12)), t0, y0,
                         f"failed: {outside} at the phase start", "failed", 0)
     events, labels = end_events(conditions, t0, y0, law, vehicle)
-    safety, safety_labels = safety_events()
-    safety.append(wall_clock_event(integ.max_wall_s, t0))
-    safety_labels.append(f"the phase's wall-time limit integrator.max_wall_s = {integ.max_wall_s:g} s was reached")
+    ends = len(events)
+    events.append(wall_clock_event(integ.max_wall_s, t0))
+    labels.append(f"failed: the phase's wall-time limit integrator.max_wall_s = {integ.max_wall_s:g} s was reached")
     if stop is not None:
-        safety.append(stop_event(stop, t0))
-        safety_labels.append(INTERRUPTED)
+        events.append(stop_event(stop, t0))
+        labels.append(INTERRUPTED)
+    bounds, bound_labels = safety_bounds()
+    labels += [f"failed: {label}" for label in bound_labels]
     t_parts, y_parts, nfev = [], [], 0
     t_a, y_a = t0, y0
     for _, t_b, step in _pieces(max_step, t0, t_stop):
@@ -234,9 +238,9 @@ def integrate_phase(rhs, t0: float, y0: np.ndarray, conditions: tuple[EndConditi
         inside = inside[inside <= t_b]
         extra = not (inside.size and inside[-1] == t_b)
         try:
-            sol = solve_ivp(rhs, (t_a, t_b), y_a, method=integ.method, events=events + safety,
-                            t_eval=np.append(inside, t_b) if extra else inside,
-                            rtol=integ.rtol, atol=integ.atol, max_step=step)
+            sol = stepping.solve(rhs, (t_a, t_b), y_a, method=integ.method, events=events, bounds=bounds,
+                                 t_eval=np.append(inside, t_b) if extra else inside,
+                                 rtol=integ.rtol, atol=integ.atol, max_step=step)
         except (ValueError, ArithmeticError) as exc:
             t, y = _joined(t_parts, y_parts)
             return PhaseRun(t, y, t_a, y_a, f"failed: the model could not be evaluated ({exc})", "failed", nfev)
@@ -255,11 +259,11 @@ def integrate_phase(rhs, t0: float, y0: np.ndarray, conditions: tuple[EndConditi
             if len(times):
                 t, y = _joined(t_parts, y_parts)
                 t_end, y_end = float(times[0]), np.asarray(sol.y_events[i][0], float)
-                if i < len(events):
+                if i < ends:
                     return PhaseRun(t, y, t_end, y_end, labels[i], "ok", nfev)
-                if safety_labels[i - len(events)] == INTERRUPTED:
+                if labels[i] == INTERRUPTED:
                     return PhaseRun(t, y, t_end, y_end, INTERRUPTED, "incomplete", nfev)
-                return PhaseRun(t, y, t_end, y_end, f"failed: {safety_labels[i - len(events)]}", "failed", nfev)
+                return PhaseRun(t, y, t_end, y_end, labels[i], "failed", nfev)
         t_a, y_a = t_b, y_final
     t, y = _joined(t_parts, y_parts)
     if timed and duration == min(timed):

@@ -1,6 +1,11 @@
 """The simulator's right-hand side: the compiled 12-state model (``model.equations.derivative_12``), one
 state at a time as an ODE solver calls it, with ISA density at −z_E and the flight's air motion.
 
+In still air or a steady wind the whole right-hand side is one compiled call (:func:`phase_rates`):
+density, the phase's control law (``simulation.controls.law_vector``: schedule, clipping) and the
+model. With gusts or turbulence the law and the gust are Python closures around ``derivative_12``.
+Both give the same numbers (the same operations in the same order).
+
 Disturbances are inputs of that one model (see :mod:`airship_cli.simulation.disturbances`): a steady
 wind moves the ground track only; gusts and turbulence are the body-axis air velocity at which the
 aerodynamic forces and moments are evaluated (air-relative flow ``body velocity − gust``).
@@ -9,42 +14,74 @@ aerodynamic forces and moments are evaluated (air-relative flow ``body velocity 
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
-from airship_cli.model import atmosphere
+from airship_cli.model import atmosphere, names, state_derivative_12
 from airship_cli.model import equations as eq
 from airship_cli.model.atmosphere import isa_density
+from airship_cli.model.names import AILERON, ELEVATOR, RUDDER, THROTTLE, TILT, Z_E
+from airship_cli.simulation import controls
+from airship_cli.simulation.cache_key import key_on_sources
+from airship_cli.simulation.controls import law_controls
+
+_density = atmosphere.compiled()[0]
+_derivative_12 = eq.derivative_12
+
+
+@njit(cache=True)
+def phase_rates(t, y, pv, law, wind):
+    """ẏ (12,) of the 12-state model at (t, y) under the packed control law, in still air plus the
+    steady earth-axis ``wind`` (3,)."""
+    h = -y[Z_E]
+    rho = _density(h)
+    u = law_controls(law, t, h, rho)
+    return _derivative_12(pv, y, u[THROTTLE], u[ELEVATOR], u[AILERON], u[RUDDER], u[TILT], rho, False,
+                          0.0, 0.0, 0.0, wind[0], wind[1], wind[2])
+
+
+key_on_sources(phase_rates, eq, atmosphere, names, controls)
+
+
+def compiled_rhs(P, law: np.ndarray, wind=(0.0, 0.0, 0.0)):
+    """``rhs(t, y) -> (12,) array``: one compiled call (:func:`phase_rates`) with ``law`` packed by
+    ``controls.law_vector`` and a steady earth-axis ``wind`` [m/s]."""
+    pv = eq.pack(P)
+    law = np.ascontiguousarray(law, float)
+    wind = np.asarray(wind, float).reshape(3)
+    kernel = phase_rates
+    return lambda t, y: kernel(float(t), y, pv, law, wind)
 
 
 def make_rhs(P, controls_of, wind=(0.0, 0.0, 0.0), gust_of=None):
     """``rhs(t, y) -> (12,) array`` of the 12-state model with ISA density at −z_E (one compiled signature:
     float arguments, a contiguous ``y``).
 
-    ``controls_of(t, h, rho) -> (η, δe, δa, δr, ζ)`` (h = −z_E); ``wind`` a steady earth-axis wind [m/s] added to
-    the ground velocity; ``gust_of(t, phi, theta, psi) -> (u_g, v_g, w_g)`` body-axis gust velocity or None.
+    ``controls_of(t, h, rho) -> controls`` (``model.names.CONTROL_NAMES`` order; h = −z_E); ``wind`` a steady
+    earth-axis wind [m/s] added to the ground velocity; ``gust_of(t, phi, theta, psi) -> (u_g, v_g, w_g)``
+    body-axis gust velocity or None.
     """
     pv = eq.pack(P)
-    derivative = eq.derivative_12
-    density_at = atmosphere.compiled()[0]
+    derivative = _derivative_12
+    density_at = _density
     wn, we, wd = (float(w) for w in wind)
     gusted = gust_of is not None
 
     def rhs(t, y):
-        h = -float(y[11])
+        h = -float(y[Z_E])
         rho = density_at(h)
-        throttle, elevator, aileron, rudder, tilt = controls_of(t, h, rho)
+        u = controls_of(t, h, rho)
         ug, vg, wg = gust_of(t, y[6], y[7], y[8]) if gusted else (0.0, 0.0, 0.0)
-        return derivative(pv, np.ascontiguousarray(y), float(throttle), float(elevator), float(aileron),
-                          float(rudder), float(tilt), rho, gusted, float(ug), float(vg), float(wg), wn, we, wd)
+        return derivative(pv, np.ascontiguousarray(y), float(u[THROTTLE]), float(u[ELEVATOR]), float(u[AILERON]),
+                          float(u[RUDDER]), float(u[TILT]), rho, gusted, float(ug), float(vg), float(wg), wn, we, wd)
 
     return rhs
 
 
 def reference_rhs(vehicle, law):
     """The right-hand side through the numpy execution of the same equations (``state_derivative_12``)."""
-    from airship_cli.model import state_derivative_12
 
     def rhs(t, y):
-        h = -y[11]
+        h = -y[Z_E]
         return state_derivative_12(y, np.array(law(t, h, isa_density(h))), None, vehicle)
 
     return rhs

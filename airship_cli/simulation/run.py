@@ -13,12 +13,14 @@ import numpy as np
 from airship_cli import __version__
 from airship_cli.continuation.threads import one_blas_thread
 from airship_cli.errors import ScenarioError
+from airship_cli.model.atmosphere import altitude_from_density, density_from_altitude, isa_density
+from airship_cli.model.names import CONTROL_NAMES, CONTROL_UNITS, STATE12_NAMES, STATE12_UNITS, Z_E
 from airship_cli.simulation import controls as laws
 from airship_cli.simulation.disturbances import gust_function, max_step_plan
 from airship_cli.simulation.integrate import ALTITUDE_RANGE, INTERRUPTED, PhaseRun, integrate_phase
 from airship_cli.simulation.interrupt import sigint_stops
 from airship_cli.simulation.result import PhaseRecord, SimulationResult, SimulationRun
-from airship_cli.simulation.rhs import make_rhs, reference_rhs
+from airship_cli.simulation.rhs import compiled_rhs, make_rhs, reference_rhs
 from airship_cli.simulation.samples import run_metrics, sampled_columns
 from airship_cli.simulation.spec import PhaseSpec, Simulation
 from airship_cli.simulation.summary import DEPARTED, limit_notes, phase_metrics, saturation_notes, schedule_notes
@@ -45,8 +47,6 @@ def _input_error(where, message: str) -> ScenarioError:
 
 def _altitude_of_trim(sim: Simulation, trim: Trim) -> float:
     """The altitude of the trim's density; a density outside the flown atmosphere is an input error."""
-    from airship_cli.model.atmosphere import altitude_from_density, density_from_altitude
-
     lo, hi = ALTITUDE_RANGE
     try:
         altitude = float(altitude_from_density(trim.density))
@@ -65,9 +65,6 @@ def initial_state(sim: Simulation, trim: Trim, warnings: list[str]) -> np.ndarra
 
     An initial altitude outside the standard atmosphere flown (from the trim's density or after a z_E
     offset) is a :class:`ScenarioError` naming the key."""
-    from airship_cli.model import STATE12_NAMES
-    from airship_cli.model.atmosphere import density_from_altitude
-
     altitude = sim.altitude_m if sim.altitude_m is not None else _altitude_of_trim(sim, trim)
     if sim.altitude_m is not None:
         rho = float(density_from_altitude(altitude))
@@ -78,38 +75,41 @@ def initial_state(sim: Simulation, trim: Trim, warnings: list[str]) -> np.ndarra
     for name, value in sim.offset.items():
         y[STATE12_NAMES.index(name)] += value
     lo, hi = ALTITUDE_RANGE
-    if not lo <= -y[11] <= hi:
+    if not lo <= -y[Z_E] <= hi:
         where = sim.offset_where.get("z_E", sim.initial_trim.where)
-        raise _input_error(where, f"the initial altitude after the offset is {-y[11]:.6g} m (z_E = {y[11]:.6g} m), "
+        raise _input_error(where, f"the initial altitude after the offset is {-y[Z_E]:.6g} m (z_E = {y[Z_E]:.6g} m), "
                            f"outside the standard atmosphere flown ({lo:g} m .. {hi / 1000:g} km)")
     return y
 
 
-def _rhs(sim: Simulation, flight: _Flight, vehicle, law):
-    """The compiled model with the flight's air motion, or its numpy execution (``integrator.rhs: reference``)."""
+def _rhs(sim: Simulation, flight: _Flight, vehicle, law: laws.Law):
+    """The flight's right-hand side: one compiled call in still air or a steady wind, the compiled model
+    around Python gust and law closures with gusts, or its numpy execution (``integrator.rhs: reference``)."""
     if sim.integrator.rhs == "reference":      # the loader refuses disturbances with it
         return reference_rhs(vehicle, law)
     gusts = gust_function(sim.disturbances, flight.airspeed0)
+    if gusts is None:
+        return compiled_rhs(vehicle.params, law.vector, sim.disturbances.wind_mps)
     return make_rhs(vehicle.params, law, sim.disturbances.wind_mps, gusts)
 
 
-def _plan(phase: PhaseSpec, flight: _Flight, saturate: bool):
-    """(raw law, constant?, vehicle, reference trim, schedule) of a phase."""
+def _plan(phase: PhaseSpec, flight: _Flight):
+    """(raw law table, vehicle, reference trim, schedule) of a phase."""
     if phase.kind == "hold":
-        return laws.constant_law(flight.controls), True, flight.vehicle, flight.trim, None
+        return laws.constant_table(flight.controls), flight.vehicle, flight.trim, None
     if phase.kind == "switch":
         trim, warnings = resolve_trim(phase.trim)
         flight.warnings.extend(f"phase {phase.name}: {w}" for w in warnings)
-        return laws.constant_law(trim.controls), True, trim.vehicle, trim, None
+        return laws.constant_table(trim.controls), trim.vehicle, trim, None
     schedule = resolve_schedule(phase.schedule)
     vehicle = schedule.vehicle or flight.vehicle
-    return laws.schedule_law(schedule, flight.t, flight.controls), False, vehicle, None, schedule
+    return laws.schedule_table(schedule, flight.t, flight.controls), vehicle, None, schedule
 
 
 def _fly_phase(sim: Simulation, phase: PhaseSpec, flight: _Flight, stop: threading.Event | None = None):
-    raw, constant, vehicle, trim, schedule = _plan(phase, flight, sim.saturate)
-    clip = laws.clipper(vehicle, sim.saturate)
-    law = laws.clipped_law(raw, clip, constant)
+    table, vehicle, trim, schedule = _plan(phase, flight)
+    limits = laws.bounds(vehicle, sim.saturate)
+    raw, law = laws.raw_law(table), laws.applied_law(table, limits)
     rhs = _rhs(sim, flight, vehicle, law)
     max_step = max_step_plan(sim.disturbances, sim.integrator.max_step_s)
     dt = 1.0 / sim.sample_rate_hz
@@ -122,20 +122,18 @@ def _fly_phase(sim: Simulation, phase: PhaseSpec, flight: _Flight, stop: threadi
                                    phase.kind, trim, schedule)
     notes += saturation_notes(columns.control_names, columns.saturated) + limit_notes(vehicle, run.y)
     if schedule is not None and schedule.against != "time":
-        flown = columns.density if schedule.against == "density" else -run.y[:, 11]
+        flown = columns.density if schedule.against == "density" else -run.y[:, Z_E]
         notes += schedule_notes(schedule, np.append(flown, _axis_value(schedule.against, run.y_end)))
     record = PhaseRecord(name=phase.name, kind=phase.kind, t_start=flight.t, t_end=run.t_end,
                          end_reason=run.reason, status=run.status, metrics=metrics, notes=tuple(notes))
-    end_controls = law(run.t_end, -run.y_end[11], _axis_value("density", run.y_end))
+    end_controls = law(run.t_end, -run.y_end[Z_E], _axis_value("density", run.y_end))
     return record, run, columns, _Flight(run.t_end, run.y_end, vehicle, end_controls,
                                          trim if phase.kind != "schedule" else None, flight.airspeed0,
                                          flight.warnings, next_sample)
 
 
 def _axis_value(against: str, y: np.ndarray) -> float:
-    from airship_cli.model.atmosphere import isa_density
-
-    return isa_density(-y[11]) if against == "density" else -y[11]
+    return isa_density(-y[Z_E]) if against == "density" else -y[Z_E]
 
 
 @one_blas_thread
@@ -201,8 +199,6 @@ def _verdicts(records) -> str:
 
 
 def _assemble(sim, records, runs: list[PhaseRun], pieces, y0, status, message) -> SimulationRun:
-    from airship_cli.model import CONTROL_NAMES, CONTROL_UNITS, STATE12_NAMES, STATE12_UNITS
-
     first = pieces[0]
     time_ = np.concatenate([r.t for r in runs])
     states = np.vstack([r.y for r in runs]).reshape(-1, 12)

@@ -46,9 +46,9 @@ DRIVER = """\
 import pathlib
 import sys
 
-import scipy.integrate
+import airship_cli.simulation.stepping as stepping
 
-real = scipy.integrate.solve_ivp
+real = stepping.solve
 
 
 def marked(*args, **kwargs):
@@ -56,7 +56,7 @@ def marked(*args, **kwargs):
     return real(*args, **kwargs)
 
 
-scipy.integrate.solve_ivp = marked
+stepping.solve = marked
 from airship_cli.cli import main
 
 sys.argv = ["airship", *sys.argv[1:]]

@@ -161,7 +161,7 @@ def test_a_per_fin_vehicle_flies_the_compiled_rhs_with_disturbances():
 
 
 def test_a_gust_bounds_the_solver_step_only_inside_its_window(monkeypatch):
-    import airship_cli.simulation.integrate as integrate
+    import airship_cli.simulation.stepping as stepping
 
     calls = []
 
@@ -169,8 +169,8 @@ def test_a_gust_bounds_the_solver_step_only_inside_its_window(monkeypatch):
         calls.append((float(t_span[0]), float(t_span[1]), kwargs["max_step"]))
         return real(fun, t_span, y0, **kwargs)
 
-    real = integrate.solve_ivp
-    monkeypatch.setattr(integrate, "solve_ivp", recording)
+    real = stepping.solve
+    monkeypatch.setattr(stepping, "solve", recording)
     phases = "- {name: hold, hold: {}, until: {time_s: 600}}\n"
     never = "disturbances:\n  gusts: [{start_s: 1000000, duration_s: 0.5, velocity_mps: [0, 1, 0]}]\n"
     fly(sim_text(STABLE_LEVEL, phases, never))

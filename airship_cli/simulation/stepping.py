@@ -1,0 +1,160 @@
+"""One solver run of a phase piece: the step loop of ``scipy.integrate.solve_ivp`` (forward in time,
+terminal events, output at ``t_eval``), with the model-domain bounds checked by one compiled call
+per step instead of one Python call per bound.
+
+It drives the same scipy solver objects (LSODA, RK45, DOP853, Radau, BDF) the same way solve_ivp
+does: the same steps, the same interpolant at the same sample times, and the same event location
+(``brentq`` on the step's interpolant, xtol = rtol = 4 eps, the earliest terminal root ends the run),
+so the numbers are those of solve_ivp to the bit (``tests/simulation/test_stepping.py`` compares).
+What changes is the cost of a step: solve_ivp calls every event function in Python and compares
+their signs with numpy; here the bounds ``y[i]·sign − offset`` are one compiled call, and only the
+phase's few other events (end conditions, wall clock, Ctrl-C) are Python calls.
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_right
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
+from scipy.optimize import brentq
+
+METHODS = {"RK23": RK23, "RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
+EPS = np.finfo(float).eps
+MESSAGES = {0: "The solver successfully reached the end of the integration interval.",
+            1: "A termination event occurred."}
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """Terminal events ``g_k(y) = y[index_k]·sign_k − offset_k`` crossed in ``direction_k``."""
+
+    index: np.ndarray       # (k,) int64
+    sign: np.ndarray        # (k,) float
+    offset: np.ndarray      # (k,) float
+    direction: np.ndarray   # (k,) float
+
+    def values(self, y: np.ndarray) -> np.ndarray:
+        return y[self.index] * self.sign - self.offset
+
+    def function(self, k: int):
+        """``g_k(t, y)`` alone (the event location's), the same operations as :meth:`values`."""
+        i, sign, offset = int(self.index[k]), float(self.sign[k]), float(self.offset[k])
+        return lambda t, y: y[i] * sign - offset
+
+
+@dataclass
+class Solution:
+    """What ``solve_ivp`` returns, the fields a phase reads."""
+
+    t: np.ndarray
+    y: np.ndarray
+    t_events: list
+    y_events: list
+    nfev: int
+    status: int
+    message: str
+
+
+@njit(cache=True)
+def _bounds_step(y, index, sign, offset, direction, g, g_new):
+    """g_new = the bounds at y; True when one crossed in its direction since g (solve_ivp's test)."""
+    crossed = False
+    for k in range(index.size):
+        value = y[index[k]] * sign[k] - offset[k]
+        g_new[k] = value
+        up = g[k] <= 0.0 and value >= 0.0
+        down = g[k] >= 0.0 and value <= 0.0
+        d = direction[k]
+        if (up and d > 0.0) or (down and d < 0.0) or ((up or down) and d == 0.0):
+            crossed = True
+    return crossed
+
+
+def _active(g, g_new, direction) -> np.ndarray:
+    """Indices of the events that crossed in their direction (scipy's ``find_active_events``)."""
+    g, g_new = np.asarray(g), np.asarray(g_new)
+    up = (g <= 0) & (g_new >= 0)
+    down = (g >= 0) & (g_new <= 0)
+    either = up | down
+    mask = up & (direction > 0) | down & (direction < 0) | either & (direction == 0)
+    return np.nonzero(mask)[0]
+
+
+def _crossed(g, g_new, direction) -> bool:
+    """True when :func:`_active` finds an event (a plain loop: cheaper for a few Python events)."""
+    for a, b, d in zip(g, g_new, direction, strict=True):
+        up = a <= 0 and b >= 0
+        down = a >= 0 and b <= 0
+        if (up and d > 0) or (down and d < 0) or ((up or down) and d == 0):
+            return True
+    return False
+
+
+def _first_root(sol, functions, active: np.ndarray, t_old: float, t: float) -> tuple[int, float]:
+    """(event, time) of the earliest root among the active terminal events (brentq on the interpolant)."""
+    roots = np.asarray([brentq(lambda s, f=functions[k]: f(s, sol(s)), t_old, t, xtol=4 * EPS, rtol=4 * EPS)
+                        for k in active])
+    order = np.argsort(roots)
+    return int(active[order[0]]), float(roots[order[0]])
+
+
+def solve(fun, t_span, y0, *, method: str, t_eval: np.ndarray, rtol: float, atol: float, max_step: float,
+          events=(), bounds: Bounds | None = None) -> Solution:
+    """``solve_ivp(fun, t_span, y0, method, t_eval, events=events + bounds, rtol, atol, max_step)`` for
+    terminal events only, forward in time (``t_eval`` sorted inside ``t_span``)."""
+    t0, tf = map(float, t_span)
+    solver = METHODS[method](fun, t0, np.asarray(y0), tf, vectorized=False, rtol=rtol, atol=atol,
+                             max_step=max_step)
+    y0 = solver.y
+    direction = np.array([getattr(e, "direction", 0.0) for e in events], float)
+    signs = direction.tolist()
+    g = [e(t0, y0) for e in events]
+    n_bounds = 0 if bounds is None else bounds.index.size
+    functions = list(events) + ([bounds.function(k) for k in range(n_bounds)] if n_bounds else [])
+    directions = np.concatenate([direction, bounds.direction]) if n_bounds else direction
+    if n_bounds:
+        gb, gb_new = bounds.values(y0), np.empty(n_bounds)
+    t_events: list[list] = [[] for _ in functions]
+    y_events: list[list] = [[] for _ in functions]
+    ts, ys, t_eval_i, status, message = [], [], 0, None, None
+    t_eval = np.asarray(t_eval, float)
+    samples = t_eval.tolist()
+    while status is None:
+        message = solver.step()
+        if solver.status == "finished":
+            status = 0
+        elif solver.status == "failed":
+            status = -1
+            break
+        t_old, t, y = solver.t_old, solver.t, solver.y
+        sol = None
+        g_new = [e(t, y) for e in events]
+        crossed = n_bounds and _bounds_step(y, bounds.index, bounds.sign, bounds.offset, bounds.direction, gb,
+                                            gb_new)
+        if crossed or _crossed(g, g_new, signs):
+            active = _active(np.concatenate([g, gb]), np.concatenate([g_new, gb_new]), directions) if n_bounds \
+                else _active(g, g_new, direction)
+            sol = solver.dense_output()
+            k, root = _first_root(sol, functions, active, t_old, t)
+            t_events[k].append(root)
+            y_events[k].append(sol(root))
+            status, t = 1, root
+            y = sol(t)
+        g = g_new
+        if n_bounds:
+            gb, gb_new = gb_new, gb
+        t_eval_i_new = bisect_right(samples, t)            # np.searchsorted(t_eval, t, side="right")
+        if t_eval_i_new > t_eval_i:
+            t_eval_step = t_eval[t_eval_i:t_eval_i_new]
+            if sol is None:
+                sol = solver.dense_output()
+            ts.append(t_eval_step)
+            ys.append(sol(t_eval_step))
+            t_eval_i = t_eval_i_new
+    message = MESSAGES.get(status, message)
+    return Solution(t=np.hstack(ts) if ts else [], y=np.hstack(ys) if ys else [],
+                    t_events=[np.asarray(te) for te in t_events], y_events=[np.asarray(ye) for ye in y_events],
+                    nfev=solver.nfev, status=status, message=message)
