@@ -65,7 +65,7 @@ def _airship_rows() -> list[tuple[str, float, int]]:
 
 
 def _bratu_rows() -> list[tuple[str, float, int]]:
-    from airship_cli.continuation import continue_branch
+    from airship_cli.continuation import BRANCH_POINT, FOLD, continue_branch
     from airship_cli.continuation import examples as ex
     from airship_cli.continuation.codim2 import TwoParameterProblem, continue_fold_curve
 
@@ -84,7 +84,7 @@ def _bratu_rows() -> list[tuple[str, float, int]]:
     fold = next(p for p in branch_run.special_points if p.kind == "LP")
 
     def branch():
-        return len(continue_branch(problem, u0, lam0, _fixed(0.05, detect_hopf=False)))
+        return len(continue_branch(problem, u0, lam0, _fixed(0.05, detectors=(FOLD, BRANCH_POINT))))
 
     def curve():
         return len(continue_fold_curve(two, fold.unknowns, fold.parameter, 0.0, _fixed(0.05, parameter_max=5.0)))

@@ -114,16 +114,12 @@ def block_step(ev: Evaluator, loc: Locator, prev: PointRecord, h: float, K: int,
     W = np.take_along_axis(W, order, axis=1)
     WR, WI = np.ascontiguousarray(W.real), np.ascontiguousarray(np.imag(W))
     nus = np.count_nonzero(WR > 0.0, axis=1).tolist()
-    folds = T[:m, -1].tolist()
     bps = signs[:m].astype(int).tolist()
-    events = loc.events
     records = []
     t_before = prev.t
     for j in range(m):
         X = Xc[:, j].copy()
-        ev_values = tuple(loc._event_value(e, X) for e in events) if events else ()
-        rec = PointRecord(X, T[j], Js[j], None, WR[j], WI[j], nus[j], folds[j], bps[j], None,
-                          ev_values, h, it)
+        rec = loc.evaluate(PointRecord(X, T[j], Js[j], None, WR[j], WI[j], nus[j], h, it, det_sign=bps[j]))
         rec.curvature = rec.turn_rate = curvature(T[j], t_before, h)
         t_before = T[j]
         records.append(rec)

@@ -17,7 +17,8 @@ import numpy as np
 
 from ..errors import ConvergenceError
 from .block import block_size_after, block_step
-from .locate import Candidate, Located, Locator, PointRecord
+from .detectors import Candidate
+from .locate import Located, Locator, PointRecord
 from .newton import (
     arclength_corrector,
     factor_bordered,
@@ -153,27 +154,24 @@ def _step(ev: Evaluator, loc: Locator, prev: PointRecord, h: float, st: Continua
 
 def _special_point(loc: Locator, prev: PointRecord, cur: PointRecord, cand: Candidate,
                    index: int) -> tuple[float, PointRecord, SpecialPoint] | None:
+    detector = cand.detector
     located = loc.locate(prev, cur, cand.test, cand.tau_a, cand.tau_b)
     failed = located is None
     if failed:  # no trial could be solved: report the bracket end, unconverged
         located = Located(cur.X, cur.J, cur.t, math.inf, False, abs(float(cur.X[-1] - prev.X[-1])), 0)
-    if cand.kind == "BP":  # located.t comes from a (nearly) singular bordered matrix there
-        located = dataclasses.replace(located, t=_bracket_tangent(prev, cur, located.s))
-    omega = period = l1 = None
-    if cand.kind == "H" and not failed:  # ω and l1 at the bracket end would mean nothing
-        extras = loc.hopf_extras(located, cand)
-        if extras is None:
+    located = detector.refine(located, prev, cur)
+    data = {}
+    if not failed:  # what a kind records at the bracket end would mean nothing
+        data = detector.record(located, cand, loc)
+        if data is None:
             return None
-        omega, l1 = extras
-        period = 2.0 * math.pi / omega
     rec = loc.analyze(located.X, located.t, located.J, factor_bordered(located.J, prev.t),
                       0.0, located.iterations)
     sp = SpecialPoint(kind=cand.kind, name=cand.name, index=index, parameter=float(located.X[-1]),
                       unknowns=located.X[:-1].copy(), eigenvalues=rec.eigenvalues.copy(),
                       converged=located.converged, precision=float(located.precision),
-                      n_unstable_before=prev.nu, n_unstable_after=cur.nu, frequency=omega,
-                      period=period, lyapunov=l1, tangent=located.t.copy(),
-                      iterations=located.iterations)
+                      n_unstable_before=prev.nu, n_unstable_after=cur.nu, data=data,
+                      tangent=located.t.copy(), iterations=located.iterations)
     return located.s, rec, sp
 
 
@@ -189,31 +187,6 @@ def _onto_bound(loc: Locator, prev: PointRecord, cur: PointRecord, bound: float)
         return cur
     return loc.analyze(located.X, located.t, located.J, factor_bordered(located.J, prev.t), cur.step,
                        cur.iterations)
-
-
-def _bracket_tangent(prev: PointRecord, cur: PointRecord, s: float) -> np.ndarray:
-    """The branch direction at a branch point located at arclength ``s`` (along prev.t) between
-    ``prev`` and ``cur``: their tangents interpolated there (the normalised sum when ``s`` is
-    unknown), oriented like both, as they turn by less than max_turn_angle.
-
-    At the BP itself [J; cᵀ] is singular for every c, so a tangent solved from it is arbitrary
-    in the two-dimensional null space of J; :func:`switch_branch` needs the current branch's."""
-    theta = s / float(prev.t @ (cur.X - prev.X))
-    theta = min(max(theta, 0.0), 1.0) if math.isfinite(theta) else 0.5
-    t = (1.0 - theta) * prev.t + theta * cur.t
-    return t / math.sqrt(float(t @ t))
-
-
-def _located_before(sp: SpecialPoint, found: list, tol: float) -> bool:
-    """True when the Hopf point ``sp`` repeats one already located in the same step: the same λ
-    and ω to within the location tolerance (two candidates that converged to one crossing)."""
-    if sp.kind != "H" or sp.frequency is None:
-        return False
-    lam, omega = sp.parameter, sp.frequency
-    tol_lam, tol_omega = 2.0 * tol * max(1.0, abs(lam)), 2.0 * tol * max(1.0, omega)
-    return any(other.kind == "H" and other.frequency is not None
-               and abs(other.parameter - lam) <= tol_lam and abs(other.frequency - omega) <= tol_omega
-               for _, _, other, _ in found)
 
 
 def _closes(prev: PointRecord, cur: PointRecord, X0: np.ndarray, t0: np.ndarray) -> bool:
@@ -319,13 +292,13 @@ def _points(ev: Evaluator, loc: Locator, out: _Builder, prev: PointRecord, X: np
             found = []
             for cand in loc.detect(prev, cur):
                 sp = _special_point(loc, prev, cur, cand, 0)
-                if sp is not None and not _located_before(sp[2], found, st.location_tol):
+                if sp is not None and not cand.detector.repeats(sp[2], [f[2] for f in found], st.location_tol):
                     found.append((sp[0], sp[1], sp[2], cand))
             found.sort(key=lambda item: item[0])
             for _, rec, sp, cand in found:
                 sp = dataclasses.replace(sp, index=len(out.X) - 1)
                 yield out.add(rec, sp)
-                if cand.event is not None and cand.event.stop:
+                if cand.detector.stop:
                     stop, message = StopReason.EVENT, f"stopped at event {cand.name!r}"
                     break
             if stop is StopReason.EVENT:

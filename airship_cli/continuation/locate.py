@@ -10,17 +10,16 @@ max(1, |λ|)) and in s. A trial the corrector cannot solve is retried nearer to 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import lapack
 
 from . import testfunctions as tf
+from .detectors import Candidate
 from .newton import factor_bordered, residual_ratio, tangent_from_factors
-from .normal_form import first_lyapunov
 from .problem import Evaluator
-from .settings import ContinuationSettings, Event
+from .settings import ContinuationSettings
 
 _dgetrs = lapack.dgetrs
 _count_nonzero = np.count_nonzero
@@ -29,20 +28,23 @@ _count_nonzero = np.count_nonzero
 class PointRecord:
     """A corrected point with what detection needs (engine-internal).
 
-    ``eig`` holds the eigenvalues as one complex array (``wr + i·wi``), built once; ``hopf`` the
-    unstable complex ones (:data:`.testfunctions.UnstableSpectrum`, for the Hopf check), built
-    when first needed.
+    ``eig`` holds the eigenvalues as one complex array (``wr + i·wi``), built once; ``values`` the
+    test functions of the run's detectors there (:meth:`Locator.evaluate`), in their order;
+    ``det_sign`` the sign of the determinant of the bordered Jacobian the point was corrected
+    with (from ``factors``, on first use); ``spectrum`` the unstable complex eigenvalues
+    (:data:`.testfunctions.UnstableSpectrum`, for the Hopf check), built when first needed.
     """
 
-    __slots__ = ("X", "t", "J", "factors", "wr", "wi", "eig", "nu", "fold", "bp", "hopf",
-                 "events", "step", "iterations", "curvature", "turn_rate")
+    __slots__ = ("X", "t", "J", "factors", "wr", "wi", "eig", "nu", "det_sign", "values", "spectrum",
+                 "step", "iterations", "curvature", "turn_rate")
 
-    def __init__(self, X, t, J, factors, wr, wi, nu, fold, bp, hopf, events, step, iterations,
-                 eig=None):
+    def __init__(self, X, t, J, factors, wr, wi, nu, step, iterations, eig=None, det_sign=None):
         self.X, self.t, self.J, self.factors = X, t, J, factors
         self.wr, self.wi, self.nu = wr, wi, nu
         self.eig = eig
-        self.fold, self.bp, self.hopf, self.events = fold, bp, hopf, events
+        self.det_sign = det_sign
+        self.values = ()
+        self.spectrum = None
         self.step, self.iterations = step, iterations
         self.curvature = None  # d²X/ds² at the point (+ the cubic term), for the predictor
         self.turn_rate = None  # change of the unit tangent per unit step over the last step
@@ -52,13 +54,6 @@ class PointRecord:
         if self.eig is None:
             self.eig = _complex(self.wr, self.wi)
         return self.eig
-
-
-def _unstable(rec: PointRecord) -> tf.UnstableSpectrum:
-    """:func:`.testfunctions.unstable_spectrum` of the record, kept in ``rec.hopf`` (it ends two
-    steps)."""
-    rec.hopf = tf.unstable_spectrum(rec.eigenvalues, rec.nu)
-    return rec.hopf
 
 
 def _complex(wr: np.ndarray, wi: np.ndarray) -> np.ndarray:
@@ -93,17 +88,6 @@ class Located:
     iterations: int
 
 
-@dataclass
-class Candidate:
-    kind: str
-    name: str
-    test: Callable[[np.ndarray, np.ndarray, np.ndarray], float]
-    tau_a: float
-    tau_b: float
-    event: Event | None = None
-    state: dict | None = None
-
-
 class Locator:
     """Analysis, detection and location for one run."""
 
@@ -113,73 +97,41 @@ class Locator:
         self.e_last = np.zeros(self.N + 1)
         self.e_last[-1] = 1.0
         self.arange = np.arange(self.N + 1, dtype=np.int32)  # dgetrf pivots are int32
-        self.events = settings.events
-        self.detect_bp = settings.detect_branch_points
+        self.detectors = (*settings.detectors, *settings.events)
 
     # -- analysis ------------------------------------------------------------------------
     def analyze(self, X, t, J, factors, step=0.0, iterations=0) -> PointRecord:
         n = self.n
         wr, wi = tf.eigen_sorted(J[:n, :n])
         nu = int(_count_nonzero(wr > 0.0))
-        bp = 1
-        if self.detect_bp:
-            bp = 0 if factors is None else tf.lu_det_sign(factors[0], factors[1], self.arange)
-        events = tuple(self._event_value(e, X) for e in self.events) if self.events else ()
-        return PointRecord(X, t, J, factors, wr, wi, nu, float(t[-1]), bp, None, events, step,
-                           iterations, _complex(wr, wi))
+        rec = PointRecord(X, t, J, factors, wr, wi, nu, step, iterations, _complex(wr, wi))
+        return self.evaluate(rec)
 
-    @staticmethod
-    def _event_value(event: Event, X: np.ndarray) -> float:
-        return float(event.function(X[:-1], X[-1])) - event.value
+    def evaluate(self, rec: PointRecord) -> PointRecord:
+        """``rec`` with the test functions of the run's detectors set (``rec.values``)."""
+        rec.values = tuple(d.evaluate(rec, self) for d in self.detectors)
+        return rec
+
+    def det_sign(self, rec: PointRecord) -> int:
+        """Sign of the determinant of the bordered Jacobian ``rec`` was corrected with (0 when it
+        has no factors: singular)."""
+        if rec.det_sign is None:
+            f = rec.factors
+            rec.det_sign = 0 if f is None else tf.lu_det_sign(f[0], f[1], self.arange)
+        return rec.det_sign
+
+    factor = staticmethod(factor_bordered)   # LU factors of [J; cᵀ] (None: singular), for detectors
 
     # -- detection -----------------------------------------------------------------------
     def detect(self, a: PointRecord, b: PointRecord) -> list[Candidate]:
-        st, out = self.st, []
-        if st.detect_folds and tf.changed_sign(a.fold, b.fold):
-            out.append(Candidate("LP", "LP", lambda X, J, t: float(t[-1]), a.fold, b.fold))
-        if st.detect_branch_points and a.bp != b.bp:
-            out.append(self._bp_candidate(a, b))
-        if st.detect_hopf and (a.nu > 1 or b.nu > 1):  # a crossing has an unstable pair at an end
-            if not tf.unstable_pairs_kept(a.hopf or _unstable(a), b.hopf or _unstable(b)):
-                up_a, up_b = tf.upper_eigenvalues(a.eigenvalues), tf.upper_eigenvalues(b.eigenvalues)
-                for mu_a, mu_b in tf.pair_crossings(up_a, up_b):
-                    out.append(self._hopf_candidate(mu_a, mu_b))
-        for k, event in enumerate(self.events):
-            ga, gb = a.events[k], b.events[k]
-            if tf.changed_sign(ga, gb):
-                out.append(Candidate(event.kind, event.name, self._event_test(event), ga, gb, event))
+        """The brackets between two analysed points, detector by detector."""
+        out: list[Candidate] = []
+        va, vb = a.values, b.values
+        for k, d in enumerate(self.detectors):
+            found = d.candidates(a, b, va[k], vb[k], self)
+            if found:
+                out += found
         return out
-
-    def _event_test(self, event: Event):
-        return lambda X, J, t: self._event_value(event, X)
-
-    def _bp_candidate(self, a: PointRecord, b: PointRecord) -> Candidate:
-        c = a.t
-        fa, fb = factor_bordered(a.J, c), factor_bordered(b.J, c)
-        ref = tf.lu_log_abs_det(fa[0]) if fa is not None else 0.0
-
-        def det_value(factors) -> float:
-            if factors is None:
-                return 0.0
-            sign = tf.lu_det_sign(factors[0], factors[1], self.arange)
-            return sign * math.exp(min(tf.lu_log_abs_det(factors[0]) - ref, 700.0))
-
-        def test(X, J, t):
-            return det_value(factor_bordered(J, c))
-
-        return Candidate("BP", "BP", test, det_value(fa), det_value(fb))
-
-    def _hopf_candidate(self, mu_a: complex, mu_b: complex) -> Candidate:
-        n = self.n
-        state = {"ref": mu_b}
-
-        def test(X, J, t):
-            wr, wi = tf.eigen_sorted(J[:n, :n])
-            value, mu = tf.tracked_real_part(wr, wi, state["ref"])
-            state["ref"] = mu
-            return value
-
-        return Candidate("H", "H", test, mu_a.real, mu_b.real, state=state)
 
     # -- location ------------------------------------------------------------------------
     def solve_on_plane(self, c: np.ndarray, level: float, guess: np.ndarray):
@@ -285,21 +237,3 @@ class Locator:
                 return result
             last_s, last_lam = s, lam
         return result
-
-    # -- special points ------------------------------------------------------------------
-    def hopf_extras(self, located: Located, cand: Candidate) -> tuple[float, float | None] | None:
-        """(ω, l1) at a located Hopf candidate, or None when it is not a Hopf point."""
-        n = self.n
-        wr, wi = tf.eigen_sorted(located.J[:n, :n])
-        _, mu = tf.tracked_real_part(wr, wi, cand.state["ref"])
-        omega = abs(mu.imag)
-        size = max(1.0, float(np.max(np.abs(wr + 1j * wi))))
-        if omega <= 1e-8 * size:
-            return None  # the pair is real there: a neutral saddle, not a Hopf point
-        l1 = None
-        if self.st.compute_lyapunov:
-            try:
-                l1 = first_lyapunov(self.ev, located.X, located.J[:n, :n], omega)
-            except (np.linalg.LinAlgError, ValueError, FloatingPointError):
-                l1 = math.nan
-        return omega, l1

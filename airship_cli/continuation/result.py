@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import enum
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,15 +37,17 @@ class CorrectionInfo:
 class SpecialPoint:
     """A located special point.
 
-    ``kind`` is ``"LP"`` (fold), ``"H"`` (Hopf), ``"BP"`` (branch point) or a user event's kind;
-    ``name`` is the event's name or the kind. ``index`` is the index, in the branch arrays, of the
-    last point before it: located special points are inserted into the branch, so the point itself
-    is at ``index + 1``. ``precision`` is the smaller of |Δλ| of the last location step and the λ
-    width of the final bracket (0 where the test function vanished exactly) and ``converged`` says
-    whether the location met ``location_tol``. ``frequency`` ω, ``period`` 2π/ω and ``lyapunov``
-    (first Lyapunov coefficient; < 0 supercritical, > 0 subcritical) are set at Hopf points only,
-    and only where the location could solve a point (else the Hopf point is unconverged, at the
-    bracket end).
+    ``kind`` is the label of its row in the table of kinds (:mod:`.kinds`): ``"LP"`` (fold),
+    ``"H"`` (Hopf), ``"BP"`` (branch point) or a user event's kind; ``name`` is the event's name or
+    the kind. ``index`` is the index, in the branch arrays, of the last point before it: located
+    special points are inserted into the branch, so the point itself is at ``index + 1``.
+    ``precision`` is the smaller of |Δλ| of the last location step and the λ width of the final
+    bracket (0 where the test function vanished exactly) and ``converged`` says whether the
+    location met ``location_tol``. ``data`` holds the fields of its own the kind records
+    (``Kind.records``; SI), set only where the location could solve a point: at Hopf points
+    ``frequency`` ω, ``period`` 2π/ω and ``lyapunov`` (first Lyapunov coefficient; < 0
+    supercritical, > 0 subcritical; absent when not computed), also read as the properties of
+    those names (None when absent).
     ``tangent`` is the branch tangent [du, dλ] there (used by :func:`switch_branch`).
     """
 
@@ -58,11 +61,21 @@ class SpecialPoint:
     precision: float
     n_unstable_before: int
     n_unstable_after: int
-    frequency: float | None = None
-    period: float | None = None
-    lyapunov: float | None = None
+    data: Mapping[str, float] = field(default_factory=dict)
     tangent: np.ndarray | None = None
     iterations: int = 0
+
+    @property
+    def frequency(self) -> float | None:
+        return self.data.get("frequency")
+
+    @property
+    def period(self) -> float | None:
+        return self.data.get("period")
+
+    @property
+    def lyapunov(self) -> float | None:
+        return self.data.get("lyapunov")
 
     @property
     def criticality(self) -> str | None:

@@ -3,42 +3,11 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 
-import numpy as np
+from .detectors import BUILTIN_DETECTORS, Detector, Event, EventFunction
 
-EventFunction = Callable[[np.ndarray, float], float]
-
-BUILTIN_KINDS = frozenset({"LP", "H", "BP"})
-
-
-@dataclass(frozen=True, eq=False)
-class Event:
-    """A user event: ``function(u, lam) - value`` changes sign between two points.
-
-    It is located like the bifurcations and recorded as a special point of kind ``kind`` (for
-    example ``"SAT"`` for a control saturation) and name ``name``. With ``stop=True`` the branch
-    ends at the located event (stop reason ``EVENT``).
-    """
-
-    name: str
-    function: EventFunction
-    kind: str = "USER"
-    value: float = 0.0
-    stop: bool = False
-
-    def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not self.name:
-            raise ValueError("Event.name must be a non-empty string")
-        if not callable(self.function):
-            raise ValueError(f"Event {self.name!r}: function must be callable as function(u, lam)")
-        if not isinstance(self.kind, str) or not self.kind:
-            raise ValueError(f"Event {self.name!r}: kind must be a non-empty string")
-        if self.kind in BUILTIN_KINDS:
-            raise ValueError(f"Event {self.name!r}: kind {self.kind!r} is reserved for the engine")
-        if not math.isfinite(self.value):
-            raise ValueError(f"Event {self.name!r}: value must be finite")
+__all__ = ["ContinuationSettings", "Event", "EventFunction"]
 
 
 def _positive(name: str, value: float) -> None:
@@ -72,6 +41,9 @@ class ContinuationSettings:
       :func:`.testfunctions.extrapolated_curvature`).
     - ``max_wall_s``: wall-clock budget of one branch in seconds (default: none); a branch that
       uses it up ends at its last accepted point with stop reason ``MAX_WALL``.
+    - ``detectors``: the special points detected and located (:mod:`.detectors`; by default the
+      engine's folds, branch points and Hopf points), ``events`` the user's :class:`Event`s
+      after them; ``compute_lyapunov``: Hopf points record their first Lyapunov coefficient.
     - ``block_size``: for batched models, up to this many consecutive points are predicted and
       corrected together (see :mod:`.block`): fewer, larger residual calls, which pays off when
       a model call has a high fixed cost; 1 (the default) turns blocks off.
@@ -91,9 +63,7 @@ class ContinuationSettings:
     step_growth: float = 1.3
     step_shrink: float = 0.5
     easy_iterations: int = 3
-    detect_folds: bool = True
-    detect_hopf: bool = True
-    detect_branch_points: bool = True
+    detectors: tuple[Detector, ...] = BUILTIN_DETECTORS
     detect_closed_branch: bool = True
     compute_lyapunov: bool = True
     events: tuple[Event, ...] = ()
@@ -134,6 +104,10 @@ class ContinuationSettings:
             raise ValueError(f"ContinuationSettings.max_wall_s must be a positive number, got {self.max_wall_s!r}")
         if self.fd_step is not None:
             _positive("fd_step", self.fd_step)
+        detectors = tuple(self.detectors)
+        if not all(isinstance(d, Detector) for d in detectors):
+            raise ValueError("ContinuationSettings.detectors must be a sequence of Detector")
+        object.__setattr__(self, "detectors", detectors)
         events = tuple(self.events)
         if not all(isinstance(e, Event) for e in events):
             raise ValueError("ContinuationSettings.events must be a sequence of Event")

@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from airship_cli import model
+from airship_cli.continuation.kinds import kind
 from airship_cli.maneuver.problem import ManeuverProblem
 from airship_cli.maneuver.result import SpecialPointRecord, TrimBranch
+from airship_cli.units import si_label
 
 
 def _airship_columns(mp: ManeuverProblem, unknowns: np.ndarray, parameter: np.ndarray):
     """States, controls and outputs (rows = points) of unknowns (rows = points)."""
-    from airship_cli import model
-
     layout = mp.layout
     u = unknowns.T
     x, controls, density = layout.split(u, parameter)
@@ -34,8 +37,6 @@ def names_and_units(mp: ManeuverProblem):
     if mp.layout is None:
         names = tuple(mp.scenario.system.state_names)
         return names, ("1",) * len(names), (), (), (), ()
-    from airship_cli import model
-
     return (tuple(model.STATE_NAMES), tuple(model.STATE_UNITS), tuple(model.CONTROL_NAMES),
             tuple(model.CONTROL_UNITS), tuple(model.OUTPUT_NAMES), tuple(model.OUTPUT_UNITS))
 
@@ -53,16 +54,25 @@ def feasibility(mp: ManeuverProblem, states, controls, outputs) -> np.ndarray:
     return ok
 
 
+def _num(value) -> float:
+    return math.nan if value is None else float(value)
+
+
+def special_point_data(sp) -> dict[str, float]:
+    """The recorded fields of an engine special point: every field its kind records (NaN where the
+    point has none, e.g. a Hopf point whose location failed), then any other it carries."""
+    fields = kind(sp.kind).field_names()
+    data = {name: _num(sp.data.get(name)) for name in fields}
+    data.update((name, _num(value)) for name, value in sp.data.items() if name not in data)
+    return data
+
+
 def _special_point(mp: ManeuverProblem, sp) -> SpecialPointRecord:
     states, controls, outputs = columns(mp, np.asarray(sp.unknowns)[None, :], np.array([sp.parameter]))
-
-    def num(value):
-        return float("nan") if value is None else float(value)
-
     return SpecialPointRecord(
         kind=sp.kind, name=sp.name, index=int(sp.index), parameter=float(sp.parameter),
-        states=states[0], controls=controls[0], outputs=outputs[0], frequency=num(sp.frequency),
-        period=num(sp.period), lyapunov=num(sp.lyapunov), precision=num(sp.precision),
+        states=states[0], controls=controls[0], outputs=outputs[0], data=special_point_data(sp),
+        precision=_num(sp.precision),
         converged=bool(sp.converged), n_unstable_before=int(sp.n_unstable_before),
         n_unstable_after=int(sp.n_unstable_after),
     )
@@ -74,8 +84,6 @@ def to_trim_branch(mp: ManeuverProblem, branch, name: str) -> TrimBranch:
     states, controls, outputs = columns(mp, np.asarray(branch.unknowns), parameter)
     snames, sunits, cnames, cunits, onames, ounits = names_and_units(mp)
     p = mp.scenario.parameter
-    from airship_cli.units import si_label
-
     return TrimBranch(
         name=name, parameter_name=p.name, parameter_unit=si_label(p.quantity.dimension),
         parameter=parameter, state_names=snames, state_units=sunits, states=states,

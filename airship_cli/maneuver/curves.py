@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from airship_cli.continuation import ContinuationSettings, Event, Problem, continue_branch
+from airship_cli.continuation import HOPF, ContinuationSettings, Event, Problem, continue_branch
 from airship_cli.continuation.codim2 import TwoParameterProblem, continue_fold_curve, continue_hopf_curve
 from airship_cli.continuation.codim2.curve import bound_events
 from airship_cli.errors import ConvergenceError
@@ -262,7 +262,7 @@ def _saturation_curve(mp, second, problem: TwoParameterProblem, point, u0, st, l
     others = tuple(_curve_event(e, N) for e in mp.events if e.kind == "SAT" and e.name != point.name)
     p1 = mp.scenario.parameter
     others += tuple(bound_events(N, (p1.minimum, p1.maximum), problem.parameter_names[0]))
-    st = replace(st, detect_folds=False, detect_branch_points=False, compute_lyapunov=True,
+    st = replace(st, detectors=(HOPF,) if HOPF in st.detectors else (), compute_lyapunov=True,
                  events=(*st.events, *others))
     branch = continue_branch(engine, np.append(u0, point.parameter), second.value, st)
     parameters = np.column_stack([branch.unknowns[:, N], branch.parameter])

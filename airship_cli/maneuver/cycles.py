@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from airship_cli.continuation import ContinuationSettings, Problem, continue_both_directions
+from airship_cli.continuation import FOLD, ContinuationSettings, Problem, continue_both_directions
 from airship_cli.continuation.periodic import (
     CycleBranch,
     CycleProblem,
@@ -171,8 +171,7 @@ def equilibria_through(mp: ManeuverProblem, controls, x0, lam0: float, settings:
     cs = settings or CycleSettings()
     st = ContinuationSettings(initial_step=cs.initial_step, min_step=cs.min_step, max_step=cs.max_step,
                               max_points=max_points, parameter_min=cs.parameter_min,
-                              parameter_max=cs.parameter_max, detect_branch_points=False, detect_hopf=False,
-                              compute_lyapunov=False)
+                              parameter_max=cs.parameter_max, detectors=(FOLD,), compute_lyapunov=False)
     problem = _equilibrium_problem(mp, fixed_controls_problem(mp, controls))
     down, up = continue_both_directions(problem, np.asarray(x0, dtype=float), float(lam0), st)
     parts = [(b.parameter[::-1], b.states()[::-1], b.eigenvalues[::-1], b.stable[::-1]) for b in (down,)]

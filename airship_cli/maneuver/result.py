@@ -6,6 +6,8 @@ reader in :mod:`airship_cli.results` gives the same objects back.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -16,7 +18,13 @@ from airship_cli.columns import NamedColumns
 
 @dataclass(frozen=True)
 class SpecialPointRecord:
-    """A located special point: a bifurcation (LP, H, BP) or a saturation/user event (SAT, USER)."""
+    """A located special point: a bifurcation (LP, H, BP), a saturation/user event (SAT, USER) or
+    any kind of the table of kinds (:mod:`airship_cli.continuation.kinds`).
+
+    ``data`` holds the fields of its own the kind records (``Kind.records``, SI; NaN where the
+    location could not compute one), e.g. a Hopf point's ``frequency`` (rad/s), ``period`` (s) and
+    ``lyapunov`` (first Lyapunov coefficient), also read as the properties of those names (NaN
+    when absent)."""
 
     kind: str
     name: str
@@ -25,17 +33,33 @@ class SpecialPointRecord:
     states: np.ndarray         # (n,)
     controls: np.ndarray       # (m,)  (empty for generic models)
     outputs: np.ndarray        # (k,)
-    frequency: float = float("nan")   # rad/s, Hopf only
-    period: float = float("nan")      # s, Hopf only
-    lyapunov: float = float("nan")    # first Lyapunov coefficient, Hopf only
+    data: Mapping[str, float] = field(default_factory=dict)   # the kind's own fields (SI)
     precision: float = float("nan")   # |Δλ| of the last location step (SI)
     converged: bool = False
     n_unstable_before: int = -1
     n_unstable_after: int = -1
 
+    def value(self, name: str) -> float:
+        """The recorded field ``name`` (NaN when the point has none)."""
+        return float(self.data.get(name, math.nan))
+
+    @property
+    def frequency(self) -> float:
+        return self.value("frequency")
+
+    @property
+    def period(self) -> float:
+        return self.value("period")
+
+    @property
+    def lyapunov(self) -> float:
+        return self.value("lyapunov")
+
     @property
     def criticality(self) -> str:
-        if self.kind != "H" or not np.isfinite(self.lyapunov):
+        """"supercritical" or "subcritical" from the sign of the first Lyapunov coefficient ("" :
+        none recorded)."""
+        if not np.isfinite(self.lyapunov):
             return ""
         return "subcritical" if self.lyapunov > 0 else "supercritical"
 

@@ -10,7 +10,15 @@ from datetime import UTC, datetime
 import numpy as np
 
 from airship_cli import __version__
-from airship_cli.continuation import ContinuationSettings, StopReason, continue_branch, correct, switch_branch
+from airship_cli.continuation import (
+    BRANCH_POINT,
+    ContinuationSettings,
+    StopReason,
+    continue_branch,
+    correct,
+    switch_branch,
+)
+from airship_cli.continuation.detectors import detectors_for
 from airship_cli.continuation.threads import one_blas_thread
 from airship_cli.errors import ConvergenceError, RunError
 from airship_cli.maneuver.analysis import with_design_data
@@ -34,8 +42,7 @@ def settings_for(scenario: Scenario, mp: ManeuverProblem, direction: int) -> Con
         initial_step=steps.initial, min_step=steps.min, max_step=steps.max,
         max_points=scenario.max_points, parameter_min=p.minimum, parameter_max=p.maximum,
         direction=direction, newton_tol=scenario.newton_tol,
-        detect_folds="LP" in scenario.detect, detect_hopf="H" in scenario.detect,
-        detect_branch_points="BP" in scenario.detect, events=mp.events, max_wall_s=scenario.max_wall_s,
+        detectors=detectors_for(scenario.detect, mp.problem), events=mp.events, max_wall_s=scenario.max_wall_s,
     )
 
 
@@ -123,7 +130,8 @@ def _switched(mp: ManeuverProblem, engine_branches, progress: Progress | None) -
     """The other branches through every branch point: ``bp1_up``, ``bp1_down``, … (by dλ or by
     the largest component of the new tangent where dλ ≈ 0, as in a pitchfork)."""
     out: dict[str, TrimBranch] = {}
-    points = [sp for branch in engine_branches for sp in branch.special_points if sp.kind == "BP"]
+    points = [sp for branch in engine_branches for sp in branch.special_points
+              if sp.kind == BRANCH_POINT.kind]
     for number, point in enumerate(points, start=1):
         for direction, side in ((+1, "up"), (-1, "down")):
             label = f"bp{number}_{side}"

@@ -19,6 +19,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
+from airship_cli.continuation.kinds import BUILTIN_LABELS, Field, branch_fields, kind
 from airship_cli.maneuver.result import ContinuationResult, DesignMargin, SpecialPointRecord, TrimBranch
 from airship_cli.results.curves import read_curve, write_curve
 from airship_cli.results.cycles import read_cycle_branch, write_cycle_branch
@@ -47,8 +48,21 @@ __all__ = ["EXTENDED_SCHEMA_VERSION", "KIND_CONTINUATION", "READABLE_SCHEMA_VERS
 KIND_CONTINUATION = "continuation"
 OPTIONAL_GROUPS = ("cycles", "curves")          # written only when the run has them (schema version 2)
 
-_SP_FIELDS = ("kind", "name", "index", "parameter", "frequency", "period", "lyapunov", "precision",
-              "converged", "n_unstable_before", "n_unstable_after")
+_SP_FIXED = ("kind", "name", "index", "parameter", "precision", "converged", "n_unstable_before",
+             "n_unstable_after", "states", "controls", "outputs")   # every kind's columns
+
+
+def _sp_fields(points) -> tuple[Field, ...]:
+    """The kinds' own columns of a special-point table (:func:`.kinds.branch_fields`), then any
+    other field the points carry (unit "1")."""
+    fields = list(branch_fields(p.kind for p in points))
+    known = {f.name for f in fields}
+    for p in points:
+        for name in p.data:
+            if name not in known:
+                known.add(name)
+                fields.append(Field(name, "1"))
+    return tuple(fields)
 
 
 def _write_special_points(group: h5py.Group, branch: TrimBranch) -> None:
@@ -59,10 +73,13 @@ def _write_special_points(group: h5py.Group, branch: TrimBranch) -> None:
     for key in ("index", "n_unstable_before", "n_unstable_after"):
         sp.create_dataset(key, data=np.array([getattr(p, key) for p in points], dtype=np.int64))
     sp.create_dataset("converged", data=np.array([p.converged for p in points], dtype=bool))
-    for key, unit in (("parameter", branch.parameter_unit), ("frequency", "rad/s"), ("period", "s"),
-                      ("lyapunov", "1"), ("precision", branch.parameter_unit)):
-        ds = sp.create_dataset(key, data=np.array([getattr(p, key) for p in points], dtype=float))
-        ds.attrs["units"] = unit
+    ds = sp.create_dataset("parameter", data=np.array([p.parameter for p in points], dtype=float))
+    ds.attrs["units"] = branch.parameter_unit
+    for f in _sp_fields(points):
+        ds = sp.create_dataset(f.name, data=np.array([p.value(f.name) for p in points], dtype=float))
+        ds.attrs["units"] = f.unit
+    ds = sp.create_dataset("precision", data=np.array([p.precision for p in points], dtype=float))
+    ds.attrs["units"] = branch.parameter_unit
     n, m, k = len(branch.state_names), len(branch.control_names), len(branch.output_names)
     for key, width, names, units in (("states", n, branch.state_names, branch.state_units),
                                      ("controls", m, branch.control_names, branch.control_units),
@@ -149,25 +166,30 @@ def write_result(result: ContinuationResult, path: str | Path, overwrite: bool =
 
 
 def _read_special_points(group: h5py.Group) -> tuple[SpecialPointRecord, ...]:
+    """The special-point table: the fixed columns, and as each point's ``data`` the columns of
+    the fields its kind records (NaN kept) or, for a kind this process does not know, its finite
+    values in the other columns."""
     sp = group["special_points"]
     if not isinstance(sp, h5py.Group):
         raise _Corrupt(f"{sp.name} is a dataset, expected a group")
     kinds = _dataset(sp, "kind")
     count = kinds.shape[0] if kinds.shape else 0
-    columns = {key: _dataset(sp, key)[()] for key in _SP_FIELDS}
+    columns = {key: _dataset(sp, key)[()] for key in _SP_FIXED[:8]}
+    extra = {key: _dataset(sp, key)[()] for key in sp if key not in _SP_FIXED}
     states, controls, outputs = (_read_named(sp, key)[0] for key in ("states", "controls", "outputs"))
-    _check_rows(sp, count, {**columns, "states": states, "controls": controls, "outputs": outputs})
+    _check_rows(sp, count, {**columns, **extra, "states": states, "controls": controls, "outputs": outputs})
+    labels = _text_list(columns["kind"]) if count else ()
     points = []
     for i in range(count):
-        values = {key: columns[key][i] for key in _SP_FIELDS}
-        values["kind"] = _text_list([values["kind"]])[0]
-        values["name"] = _text_list([values["name"]])[0]
-        for key in ("index", "n_unstable_before", "n_unstable_after"):
-            values[key] = int(values[key])
-        for key in ("parameter", "frequency", "period", "lyapunov", "precision"):
-            values[key] = float(values[key])
-        values["converged"] = bool(values["converged"])
-        points.append(SpecialPointRecord(states=states[i], controls=controls[i], outputs=outputs[i], **values))
+        own = kind(labels[i]).field_names()
+        data = {key: float(col[i]) for key, col in extra.items()
+                if key in own or (labels[i] not in BUILTIN_LABELS and np.isfinite(col[i]))}
+        points.append(SpecialPointRecord(
+            kind=labels[i], name=_text_list([columns["name"][i]])[0], index=int(columns["index"][i]),
+            parameter=float(columns["parameter"][i]), states=states[i], controls=controls[i],
+            outputs=outputs[i], data=data, precision=float(columns["precision"][i]),
+            converged=bool(columns["converged"][i]), n_unstable_before=int(columns["n_unstable_before"][i]),
+            n_unstable_after=int(columns["n_unstable_after"][i])))
     return tuple(points)
 
 

@@ -15,7 +15,7 @@ def synthetic_branch(n_points: int = 11, name: str = "main") -> TrimBranch:
     eig = np.column_stack([-1 + 2 * lam + 0.5j, -1 + 2 * lam - 0.5j, -3 + 0 * lam]).astype(complex)
     n_unstable = (eig.real > 0).sum(axis=1)
     sp = SpecialPointRecord(kind="H", name="H", index=4, parameter=0.5, states=states[5], controls=controls[5],
-                            outputs=outputs[5], frequency=0.5, period=2 * np.pi / 0.5, lyapunov=-0.1,
+                            outputs=outputs[5], data={"frequency": 0.5, "period": 2 * np.pi / 0.5, "lyapunov": -0.1},
                             precision=1e-12, converged=True, n_unstable_before=0, n_unstable_after=2)
     sat = SpecialPointRecord(kind="SAT", name="throttle_max", index=8, parameter=0.9, states=states[9],
                              controls=controls[9], outputs=outputs[9], converged=True, n_unstable_before=2,

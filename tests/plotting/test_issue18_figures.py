@@ -41,7 +41,8 @@ def test_a_generic_model_keeps_its_names_and_is_not_called_a_trim():
 
 def test_hopf_labels_say_their_criticality():
     branch = syn.airship_branch()
-    points = tuple(dataclasses.replace(p, lyapunov=0.3) if p.kind == "H" else p for p in branch.special_points)
+    points = tuple(dataclasses.replace(p, data={**p.data, "lyapunov": 0.3}) if p.kind == "H" else p
+                   for p in branch.special_points)
     fig = default_figures(syn.continuation([dataclasses.replace(branch, special_points=points)], "t"))["states"]
     texts = {t.get_text() for ax in fig.axes for t in ax.texts}
     assert "H sub" in texts and "H" not in texts

@@ -19,6 +19,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from ..detectors import HOPF
 from ..engine import iter_branch
 from ..result import Branch, BranchPoint, SpecialPoint
 from ..settings import ContinuationSettings, Event
@@ -52,8 +53,8 @@ def bound_events(N: int, bounds: tuple[float, float], name: str) -> list[Event]:
 
 def _engine_settings(st: ContinuationSettings, events: list[Event], zero_hopf: bool,
                      **changes) -> ContinuationSettings:
-    return dataclasses.replace(st, detect_folds=False, detect_branch_points=False, detect_hopf=zero_hopf,
-                               compute_lyapunov=False, events=(*st.events, *events), **changes)
+    return dataclasses.replace(st, detectors=(HOPF,) if zero_hopf else (), compute_lyapunov=False,
+                               events=(*st.events, *events), **changes)
 
 
 def _run_segment(system, U0: np.ndarray, p2: float, st: ContinuationSettings, callback: Callback) -> Branch:
