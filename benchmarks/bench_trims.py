@@ -1,7 +1,17 @@
-"""Trims per second of the level turn (the engine's continuation with eigenvalues, the start search
-included) on the compiled model against the numpy execution of the same equations in the same run,
-and the generic-model interface: Lorenz from its scenario (the user's plain numpy f, finite-difference
-Jacobian by one batched call) against the engine's Lorenz with its analytic Jacobian.
+"""Trims per second of the level turn (the engine's continuation with eigenvalues) and the generic-model
+interface, each against a baseline measured in the same run.
+
+Level turn: ``run_continuation`` (start search and the branch's derived data included) and the engine's
+two branches alone (``continue_branch``, the trims the engine computes), on
+
+- the compiled trim equations (``model.equations.trim_*``: residual and complex-step Jacobian in one call),
+- the previous engine path (the constrained residual assembled with numpy around the compiled model, the
+  complex-step Jacobian by one batched residual call: ``maneuver.problem._numpy_residual``),
+- the old pure-numpy path (that assembly with the model itself run as numpy).
+
+Generic models: Lorenz from its scenario (the user's plain numpy f, finite-difference Jacobian by one batched
+call) against the same f with its ``model.jacobian`` and against the engine's Lorenz with its analytic
+Jacobian.
 
 Times are CPU seconds of this process (single-threaded BLAS), best of a few runs: on the shared 2-core
 machine they track the unloaded wall time far better than the wall clock does."""
@@ -38,44 +48,94 @@ def _best(run, repeats=REPEATS):
     return best, value
 
 
-def level_turn() -> tuple[float, float, int]:
-    """(compiled s, numpy s, points) of `run_continuation` on scenarios/level_turn.yaml."""
-    from airship_cli.api import load_scenario, run_continuation
+def _paths():
+    """(label, context manager) of the three level-turn paths."""
+    import contextlib
+
+    from airship_cli.maneuver import problem as mprob
     from airship_cli.model import equations as eq
+
+    @contextlib.contextmanager
+    def patched(numpy_assembly: bool, numpy_model: bool):
+        spec, kernel = mprob.trim_spec, eq.derivative_columns
+        if numpy_assembly:
+            mprob.trim_spec = lambda layout, second=None: None
+        if numpy_model:
+            eq.derivative_columns = _numpy_columns
+        try:
+            yield
+        finally:
+            mprob.trim_spec, eq.derivative_columns = spec, kernel
+
+    return [("compiled trim equations", lambda: patched(False, False)),
+            ("previous engine path", lambda: patched(True, False)),
+            ("old pure-numpy path", lambda: patched(True, True))]
+
+
+def _engine_branches(scenario):
+    """A function that runs the engine's branches of the scenario from its corrected start."""
+    from airship_cli.continuation import continue_branch
+    from airship_cli.maneuver import run as mrun
+    from airship_cli.maneuver.problem import build_problem
+
+    mp = build_problem(scenario)
+    u0, lam0 = mrun.start_point(mp)
+    settings = [mrun.settings_for(scenario, mp, d) for d in (-1, 1)]
+    return lambda: [continue_branch(mp.problem, u0, lam0, s) for s in settings]
+
+
+def level_turn() -> list[tuple[str, float, float, int, int]]:
+    """(path, run_continuation s, engine s, trims of the run, trims of the engine) on scenarios/level_turn.yaml."""
+    from airship_cli.api import load_scenario, run_continuation
     from airship_cli.resources import scenarios_dir
 
     scenario = load_scenario(scenarios_dir() / "level_turn.yaml")
-    compiled, result = _best(lambda: run_continuation(scenario))
-    kernel = eq.derivative_columns
-    eq.derivative_columns = _numpy_columns
-    try:
-        numpy_s, again = _best(lambda: run_continuation(scenario), 3)
-    finally:
-        eq.derivative_columns = kernel
-    points = len(result.branches["main"])
-    assert len(again.branches["main"]) == points
-    return compiled, numpy_s, points
+    rows = []
+    for label, context in _paths():
+        with context():
+            repeats = REPEATS if not rows else 3
+            whole, result = _best(lambda: run_continuation(scenario), repeats)
+            engine, branches = _best(_engine_branches(scenario), repeats)
+        rows.append((label, whole, engine, len(result.branches["main"]), sum(b.n_points for b in branches)))
+    assert len({r[3] for r in rows}) == 1 and len({r[4] for r in rows}) == 1, "the paths gave different branches"
+    return rows
+
+
+def _scenario_problem(name: str, extra: str = ""):
+    from airship_cli.maneuver.problem import build_problem
+    from airship_cli.resources import scenarios_dir
+    from airship_cli.scenario import scenario_from_text
+
+    path = scenarios_dir() / "examples" / name
+    text = path.read_text().replace("  batched: true\n", "  batched: true\n" + extra)
+    return build_problem(scenario_from_text(text, str(path))).problem
 
 
 def lorenz() -> tuple[float, float, float, int]:
     """(generic FD s, same f with analytic Jacobian s, engine example s, points)."""
     from airship_cli.continuation import ContinuationSettings, continue_branch
     from airship_cli.continuation import examples as ex
-    from airship_cli.maneuver.problem import build_problem
-    from airship_cli.resources import scenarios_dir
-    from airship_cli.scenario import scenario_from_text
 
     settings = ContinuationSettings(initial_step=0.38, max_step=0.38, max_points=200, parameter_max=30.0)
     engine, u0, rho0 = ex.lorenz(rho0=2.0)
-    path = scenarios_dir() / "examples" / "lorenz.yaml"
-    text = path.read_text()
-    generic = build_problem(scenario_from_text(text, str(path))).problem
-    line = "  jacobian: airship_cli.examples.models:lorenz_jacobian\n"
-    given = text.replace("  batched: true\n", "  batched: true\n" + line)
-    with_jacobian = build_problem(scenario_from_text(given, str(path))).problem
-    assert with_jacobian.jacobian is not None
+    generic = _scenario_problem("lorenz.yaml")
+    with_jacobian = _scenario_problem("lorenz.yaml", "  jacobian: airship_cli.examples.models:lorenz_jacobian\n")
+    assert with_jacobian.jacobian is not None and generic.jacobian is None
     times = [_best(lambda p=p: continue_branch(p, u0, rho0, settings), 7) for p in (generic, with_jacobian, engine)]
+    assert len({t[1].n_points for t in times}) == 1
     return times[0][0], times[1][0], times[2][0], times[0][1].n_points
+
+
+def brusselator() -> tuple[float, float, int]:
+    """(generic FD s, engine example with its analytic Jacobian s, points) of the chain of 8 cells."""
+    from airship_cli.continuation import ContinuationSettings, continue_branch
+    from airship_cli.continuation import examples as ex
+
+    settings = ContinuationSettings(initial_step=0.012, max_step=0.012, max_points=500)
+    engine, u0, b0 = ex.brusselator_chain(8)
+    generic = _scenario_problem("brusselator.yaml")
+    times = [_best(lambda p=p: continue_branch(p, u0, b0, settings), 5) for p in (generic, engine)]
+    return times[0][0], times[1][0], times[0][1].n_points
 
 
 def main() -> None:
@@ -83,16 +143,25 @@ def main() -> None:
         env = dict(os.environ, **{v: "1" for v in _THREAD_VARS})
         subprocess.run([sys.executable, os.path.abspath(__file__)], env=env, check=True)
         return
-    compiled, numpy_s, points = level_turn()
-    print(f"level_turn continuation, {points} trims with eigenvalues (start search included)")
-    print(f"  compiled model  {compiled:7.3f} s CPU  {points / compiled:7.0f} trims/s   (target >= {TRIMS_TARGET:.0f})")
-    print(f"  numpy model     {numpy_s:7.3f} s CPU  {points / numpy_s:7.0f} trims/s   -> {numpy_s / compiled:.1f}x")
+    rows = level_turn()
+    _, whole0, engine0, points, engine_points = rows[0]
+    print(f"level_turn: {points} trims with eigenvalues by run_continuation (start search and derived data "
+          f"included), {engine_points} by the engine's two branches")
+    print(f"  {'path':26s} {'run s CPU':>10s} {'trims/s':>8s} {'engine s':>9s} {'trims/s':>8s}   compiled is")
+    for label, whole, engine, _, _ in rows:
+        print(f"  {label:26s} {whole:10.4f} {points / whole:8.0f} {engine:9.4f} {engine_points / engine:8.0f}"
+              f"   {whole / whole0:4.1f}x (run) {engine / engine0:4.1f}x (engine)")
+    print(f"  target >= {TRIMS_TARGET:.0f} trims/s")
     fd, analytic_f, engine, n = lorenz()
     print(f"Lorenz branch, {n} points: generic scenario (user f, FD Jacobian in one batched call) vs analytic")
     print(f"  generic, FD Jacobian         {n / fd:7.0f} pts/s")
     print(f"  same f + model.jacobian      {n / analytic_f:7.0f} pts/s   generic/this = {analytic_f / fd:.2f}")
     print(f"  engine example, analytic J   {n / engine:7.0f} pts/s   generic/this = {engine / fd:.2f}"
           f"   (target >= {GENERIC_TARGET})")
+    fd, engine, n = brusselator()
+    print(f"Brusselator chain N = 8, {n} points: generic scenario (FD Jacobian, 34 columns in one call) vs analytic")
+    print(f"  generic, FD Jacobian         {n / fd:7.0f} pts/s")
+    print(f"  engine example, analytic J   {n / engine:7.0f} pts/s   generic/this = {engine / fd:.2f}")
 
 
 if __name__ == "__main__":

@@ -101,6 +101,7 @@ class Evaluator:
         self.n_newton_iterations = 0
         self._residual = problem.residual
         self._jacobian = problem.jacobian
+        self._stencils: dict[int, tuple[int, np.ndarray, np.ndarray]] = {}
 
     # -- residuals -------------------------------------------------------------------------
     def f(self, X: np.ndarray) -> np.ndarray:
@@ -167,22 +168,28 @@ class Evaluator:
         m = X.shape[0]
         h = self.fd_step * (np.abs(X) + self.scale)
         plus = X + h
-        idx = np.arange(m)
+        width, diagonal, second = self._stencils.get(m) or self._stencil(m)
+        cols = np.empty((m, width))
+        cols[:] = X[:, None]
+        flat = cols.reshape(-1)   # a view: the stencil's columns are X with one entry moved
+        flat[diagonal] = plus
         if self.central:
             minus = X - h
-            cols = np.empty((m, 2 * m))
-            cols[:] = X[:, None]
-            cols[idx, idx] = plus
-            cols[idx, m + idx] = minus
+            flat[second] = minus
             values = self.f_batch(cols)
             return (values[:, :m] - values[:, m:]) / (plus - minus)
         h = plus - X  # exactly representable steps
         if f0 is None:
             f0 = self.f(X)
-        cols = np.empty((m, m))
-        cols[:] = X[:, None]
-        cols[idx, idx] = plus
         return (self.f_batch(cols) - f0[:, None]) / h
+
+    def _stencil(self, m: int) -> tuple[int, np.ndarray, np.ndarray]:
+        """Width of the (m, 2m) central (or (m, m) forward) stencil of an X of length m, and the flat
+        positions of its entries X_j ± h_j."""
+        width = 2 * m if self.central else m
+        diagonal = np.arange(m) * (width + 1)
+        self._stencils[m] = (width, diagonal, diagonal + m)
+        return self._stencils[m]
 
     def weights(self, X: np.ndarray) -> np.ndarray:
         """Weights of the convergence norm, 1 / (|X_j| + scale_j)."""

@@ -158,8 +158,7 @@ def _bound_events(limit, value_of, stop_at=()):
     for suffix, bound in (("min", limit.lower), ("max", limit.upper)):
         if np.isfinite(bound):
             name = f"{limit.quantity.name}_{suffix}"
-            yield Event(name=name, function=lambda u, lam, b=bound: value_of(u, lam) - b, kind="SAT",
-                        stop=name in stop_at)
+            yield Event(name=name, function=value_of, kind="SAT", value=float(bound), stop=name in stop_at)
 
 
 # ---------------------------------------------------------------------------------------------
