@@ -1,5 +1,7 @@
 """Wall time of the commands as a user runs them (fresh processes, warm compiled cache), each as a ratio
-to the interpreter floor measured in the same run (`python -c "import numpy"`: what no command can beat).
+to the floor measured in the same run: python + numpy + numba import + one call of a cached compiled
+function (numba builds its compiler's target context on the first call, cached or not), what no command
+that runs the compiled model can beat. `python -c "import numpy"` is shown for scale.
 
 Targets of issue 14: `airship --help` <= 0.25 s, `airship continue scenarios/level_turn.yaml` <= 0.6 s,
 `airship simulate scenarios/ascend.yaml` <= 1.5 s. Best of a few runs of the wall time, and the CPU
@@ -17,6 +19,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 REPEATS = 5
+FLOOR = "import numba; from airship_cli.model.atmosphere import isa_density; isa_density(0.0)"
 
 
 def _children_cpu() -> float:
@@ -42,7 +45,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         out = str(Path(tmp) / "out.h5")
         cases = [
-            ("python -c 'import numpy' (floor)", [sys.executable, "-c", "import numpy"], None),
+            ("floor: numpy+numba+1 cached call", [sys.executable, "-c", FLOOR], None),
+            ("python -c 'import numpy'", [sys.executable, "-c", "import numpy"], None),
             ("airship --help", [airship, "--help"], 0.25),
             ("airship validate level_turn", [airship, "validate", str(scenarios / "level_turn.yaml")], None),
             ("airship continue level_turn", [airship, "continue", str(scenarios / "level_turn.yaml"), "-o", out,
@@ -56,7 +60,7 @@ def main() -> None:
             wall, cpu = _best(argv, 3 if "simulate" in name else REPEATS)
             floor = floor or cpu
             mark = "" if target is None else f"{target:9.2f} {'ok' if cpu <= target else 'MISSED'} (CPU)"
-            print(f"{name:34s} {wall:7.3f} {cpu:7.3f} {cpu / floor:12.1f} {mark}")
+            print(f"{name:34s} {wall:7.3f} {cpu:7.3f} {cpu / floor:12.2f} {mark}")
 
 
 if __name__ == "__main__":

@@ -48,8 +48,8 @@ def compiled_rhs(P, law: np.ndarray, wind=(0.0, 0.0, 0.0)):
     pv = eq.pack(P)
     law = np.ascontiguousarray(law, float)
     wind = np.asarray(wind, float).reshape(3)
-    kernel = phase_rates
-    return lambda t, y: kernel(float(t), y, pv, law, wind)
+    kernel, contiguous = phase_rates, np.ascontiguousarray
+    return lambda t, y: kernel(float(t), contiguous(y), pv, law, wind)     # one compiled signature
 
 
 def make_rhs(P, controls_of, wind=(0.0, 0.0, 0.0), gust_of=None):
