@@ -33,7 +33,7 @@ def test_help_imports_no_heavy_module_and_no_compiler():
     assert probe["loaded"] == []
 
 
-@pytest.mark.parametrize("command", ["continue", "simulate", "batch", "calibrate", "plot"])
+@pytest.mark.parametrize("command", ["continue", "simulate", "batch", "calibrate", "plot", "validate", "info"])
 def test_help_of_every_command_imports_not_even_numpy(command):
     probe = _loaded_after(command, "--help", also=("numpy",))
     assert probe["code"] == 0
@@ -46,7 +46,9 @@ def test_help_imports_not_even_numpy():
     assert probe["loaded"] == []
 
 
-@pytest.mark.parametrize("name", ["level_turn.yaml", "ascend.yaml"])
+@pytest.mark.parametrize("name", ["level_turn.yaml", "ascend.yaml", "descend.yaml", "level_to_turn.yaml",
+                                  "cycles/level_turn.yaml", "cycles/straight_level_from_flight.yaml",
+                                  "envelopes/level_turn_beta.yaml"])
 def test_validate_imports_no_solver_hdf5_dask_plotting_or_compiler(name):
     probe = _loaded_after("validate", str(scenarios_dir() / name))
     assert probe["code"] == 0
@@ -55,6 +57,21 @@ def test_validate_imports_no_solver_hdf5_dask_plotting_or_compiler(name):
 
 def test_validate_of_a_generic_model_imports_no_optimizer_hdf5_dask_or_plotting():
     probe = _loaded_after("validate", str(scenarios_dir() / "examples" / "lorenz.yaml"))
+    assert probe["code"] == 0
+    assert not set(probe["loaded"]) & set(HEAVY)
+
+
+@pytest.mark.parametrize("command,name", [("continue", "level_turn.yaml"), ("simulate", "level_to_turn.yaml")])
+def test_a_run_imports_no_plotting_or_dask(command, name, tmp_path):
+    probe = _loaded_after(command, str(scenarios_dir() / name), "-o", str(tmp_path / "out.h5"), "-q")
+    assert probe["code"] in (0, 1)            # 1: a flight that departs from its trim is still a run
+    assert not set(probe["loaded"]) & {"dask", "distributed", "matplotlib"}
+
+
+@pytest.mark.xfail(strict=True, reason="issue 14 to-do: a sweep's plan imports every batch kind's runner "
+                   "(batch/simulation_kind.py: results.hdf5_sim and simulation.run at module top)")
+def test_validate_of_a_sweep_imports_no_optimizer_hdf5_dask_or_plotting():
+    probe = _loaded_after("validate", str(scenarios_dir() / "sweeps" / "beta_envelope.yaml"))
     assert probe["code"] == 0
     assert not set(probe["loaded"]) & set(HEAVY)
 
