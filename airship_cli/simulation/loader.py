@@ -13,6 +13,9 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from airship_cli.errors import InputError, ScenarioError
+from airship_cli.maneuver.analysis import _CRITERIA
+from airship_cli.model.atmosphere import density_from_altitude
+from airship_cli.scenario.names import airship_names
 from airship_cli.simulation import schema
 from airship_cli.simulation.spec import (
     BranchSource,
@@ -74,15 +77,11 @@ def simulation_from_document(doc: YamlDocument, base_dir: Path | None = None) ->
 
 def state_quantities() -> dict[str, str]:
     """Quantity -> dimension of the 12 states."""
-    from airship_cli.scenario.names import airship_names
-
     return {**airship_names().states, "psi": "angle", "x_E": "length", "y_E": "length", "z_E": "length"}
 
 
 def end_quantities() -> dict[str, str]:
     """Quantities an end condition may watch: the 12 states and the model outputs."""
-    from airship_cli.scenario.names import airship_names
-
     return {**state_quantities(), **airship_names().outputs}
 
 
@@ -173,7 +172,7 @@ class _Builder:
         return source
 
     def _check_result(self, path: KeyPath, source: BranchSource) -> None:
-        from airship_cli.results.hdf5 import KIND_CONTINUATION, open_result
+        from airship_cli.results.hdf5 import KIND_CONTINUATION, open_result  # h5py: only for a result file
 
         try:
             with open_result(source.path, KIND_CONTINUATION) as f:
@@ -187,7 +186,7 @@ class _Builder:
     def _parameter_of(self, path: KeyPath, source: BranchSource) -> tuple[str, str]:
         """(name, dimension) of the branch parameter, reading the scenario or the file."""
         if source.kind == "scenario":
-            from airship_cli.simulation.trims import cached_scenario
+            from airship_cli.simulation.trims import cached_scenario  # the continuation stack: only for a scenario
 
             try:
                 scenario = cached_scenario(source.path)
@@ -256,8 +255,6 @@ class _Builder:
         return Pick(kind, value, index=spec.index, allow_unstable=spec.allow_unstable, text=text)
 
     def designed_label(self, path: KeyPath, value: str) -> str:
-        from airship_cli.maneuver.analysis import _CRITERIA
-
         for criterion, label, *_ in _CRITERIA:
             if value.strip().lower() in (criterion, label):
                 return label
@@ -277,8 +274,6 @@ class _Builder:
         name, factor, _ = self.quantity(keypath, key, known, "pick key")
         si = float(value) * factor
         if name == "altitude":
-            from airship_cli.model.atmosphere import density_from_altitude
-
             if not -900.0 <= si <= 85_000.0:
                 raise self.fail(keypath, "altitude outside the standard atmosphere (-900 m to 85 km)")
             si = float(density_from_altitude(si))
@@ -344,8 +339,6 @@ class _Builder:
         return ScheduleRef(spec.against, self.where(path), source=source, range=rng)
 
     def table(self, path: KeyPath, table: dict) -> ScheduleRef:
-        from airship_cli.scenario.names import airship_names
-
         if "time_s" not in table:
             raise self.fail((*path, "table"), "a table needs a time_s column (s from the phase start)")
         times = [float(v) for v in table["time_s"]]
