@@ -1,11 +1,10 @@
 """Solve calibration targets for one vehicle: constrained trims and Hopf locations.
 
-Trims are solved exactly as ``airship continue`` solves its start point: the scenario is turned into the
-constrained problem by :func:`airship_cli.maneuver.build_problem` and corrected by the continuation
-engine's Newton (:func:`airship_cli.continuation.correct`), from a warm start or from
-:func:`airship_cli.maneuver.start.search_start`. A Hopf location is the parameter value at which an
-oscillatory eigenvalue pair of ∂f/∂x along that constrained branch crosses the imaginary axis, bracketed
-on a grid of corrected trims and located by Brent's method. Stability is judged from all 8 eigenvalues.
+Both come from the trim service (:mod:`airship_cli.maneuver.trims`): a trim is solved exactly as
+``airship continue`` solves its start point (the scenario turned into the constrained problem and
+corrected by the continuation engine's Newton, from a warm start or from the start search); a Hopf
+location is the engine's located Hopf point (H) nearest the target on the constrained branch through the
+target's trim, inside the target's search range. Stability is judged from all 8 eigenvalues.
 """
 
 from __future__ import annotations
@@ -16,11 +15,14 @@ from typing import Any
 
 import numpy as np
 
+from airship_cli import model
 from airship_cli.calibration.targets import Target
-from airship_cli.errors import ConvergenceError
+from airship_cli.maneuver import build_problem
+from airship_cli.maneuver.convert import columns
+from airship_cli.maneuver.trims import hopf_near, trim_near
+from airship_cli.model.names import N_STATES, OUTPUT_NAMES
 
 OSCILLATORY = 1e-4      # rad/s: eigenvalues with a larger imaginary part form an oscillatory pair
-GRID_POINTS = 48        # trims across a Hopf target's search range
 
 
 @dataclass(frozen=True)
@@ -39,8 +41,6 @@ class TrimSolution:
         return bool(np.all(self.eigenvalues.real < 0.0))
 
     def value(self, name: str) -> float:
-        from airship_cli import model
-
         for names, data in ((model.STATE_NAMES, self.states), (model.CONTROL_NAMES, self.controls),
                             (model.OUTPUT_NAMES, self.outputs)):
             if name in names:
@@ -68,95 +68,36 @@ class TargetSolver:
         self._warm: dict[tuple[str, float], np.ndarray] = {}
 
     def trim(self, target: Target, vehicle, parameter: float | None = None) -> TrimSolution | None:
-        from airship_cli.maneuver import build_problem
-
         scenario = scenario_for(target, vehicle)
         return self._solve(target.name, build_problem(scenario), target.at_si if parameter is None
                            else parameter)
 
     def _solve(self, name: str, mp, lam: float, guess: np.ndarray | None = None) -> TrimSolution | None:
-        from airship_cli.continuation import correct
-        from airship_cli.maneuver.run import settings_for
-        from airship_cli.maneuver.start import search_start
-
-        settings = settings_for(mp.scenario, mp, +1)
         key = (name, round(lam, 12))
         tries = [g for g in (guess, self._warm.get(key)) if g is not None]
-        for attempt in range(len(tries) + 1):
-            start = tries[attempt] if attempt < len(tries) else search_start(mp, lam)
-            if start is None:
-                return None
-            try:
-                u, _ = correct(mp.problem, start, lam, settings)
-            except (ConvergenceError, ValueError, FloatingPointError, np.linalg.LinAlgError):
-                continue
-            if not _plausible(u):
-                continue
-            self._warm[key] = u
-            return _solution(mp, u, lam)
-        return None
+        u = trim_near(mp, lam, tries)
+        if u is None:
+            return None
+        self._warm[key] = u
+        return _solution(mp, u, lam)
 
     def hopf(self, target: Target, vehicle) -> tuple[float, TrimSolution] | None:
-        """(location SI, trim there) of the Hopf crossing nearest the target, or None."""
-        from scipy.optimize import brentq
-
-        from airship_cli.maneuver import build_problem
-
+        """(location SI, trim there) of the engine's located Hopf point nearest the target, or None."""
         mp = build_problem(scenario_for(target, vehicle))
         lo, hi = target.search_si
-        at = target.at_si
-        centre = self._solve(target.name, mp, at)
+        centre = self._solve(target.name, mp, target.at_si)
         if centre is None:
             return None
-        step = (hi - lo) / GRID_POINTS
-        brackets: list[tuple[float, TrimSolution, float, TrimSolution]] = []
-        for sign in (+1, -1):
-            prev = centre
-            lam = at
-            while True:
-                nxt = min(hi, lam + step) if sign > 0 else max(lo, lam - step)
-                if nxt == lam:
-                    break
-                sol = self._solve(f"{target.name}@grid", mp, nxt, guess=prev.unknowns)
-                if sol is None:
-                    break
-                g0, g1 = oscillatory_real(prev.eigenvalues), oscillatory_real(sol.eigenvalues)
-                if math.isfinite(g0) and math.isfinite(g1) and (g0 < 0.0) != (g1 < 0.0):
-                    brackets.append((lam, prev, nxt, sol))
-                    break
-                prev, lam = sol, nxt
-        if not brackets:
+        point = hopf_near(mp, centre.unknowns, target.at_si, lo, hi)
+        if point is None:
             return None
-        a, sa, b, sb = min(brackets, key=lambda br: min(abs(br[0] - at), abs(br[2] - at)))
-        near = {"sol": sa}
-
-        def g(lam: float) -> float:
-            sol = self._solve(f"{target.name}@hopf", mp, lam, guess=near["sol"].unknowns)
-            if sol is None:
-                raise ConvergenceError("lost the trim while locating the Hopf point")
-            near["sol"] = sol
-            value = oscillatory_real(sol.eigenvalues)
-            return value if math.isfinite(value) else 1.0
-
-        try:
-            where = brentq(g, min(a, b), max(a, b), xtol=1e-10 * max(1.0, abs(at)), maxiter=60)
-        except (ConvergenceError, ValueError):
-            return None
-        sol = self._solve(f"{target.name}@hopf", mp, where, guess=near["sol"].unknowns)
-        return (where, sol) if sol is not None else None
-
-
-def _plausible(u: np.ndarray) -> bool:
-    return bool(np.all(np.isfinite(u)) and u[0] > 0.5 and np.all(np.abs(u[[1, 2, 6, 7]]) < math.pi / 2))
+        return point.parameter, _solution(mp, np.asarray(point.unknowns, float), point.parameter)
 
 
 def _solution(mp, u: np.ndarray, lam: float) -> TrimSolution:
-    from airship_cli import model
-    from airship_cli.maneuver.convert import columns
-
     states, controls, outputs = columns(mp, u[None, :], np.array([lam]))
     x, c = states[0], controls[0]
-    density = float(outputs[0][model.OUTPUT_NAMES.index("density")])
-    jac = model.state_jacobian(x, c, density, mp.layout.vehicle)[:, :8]
+    density = float(outputs[0][OUTPUT_NAMES.index("density")])
+    jac = model.state_jacobian(x, c, density, mp.layout.vehicle)[:, :N_STATES]
     return TrimSolution(parameter=float(lam), states=x, controls=c, outputs=outputs[0],
                         eigenvalues=np.linalg.eigvals(jac), unknowns=np.array(u, dtype=float))

@@ -1,28 +1,35 @@
 """Finding the first trim (or, of a generic model, equilibrium) of a branch: the user's guess, or a search.
 
-The search runs bounded ``least_squares`` from every guess first (the airship tries a grid of
-airspeeds and angles of attack), then Powell's hybrid method (``hybr``, MINPACK's ``fsolve``) and
-Levenberg-Marquardt (``lm``) from the same guesses: a local minimum of ‖f‖ that stalls one solver is
-often passed by another. When all fail, :func:`find_start` reports the best residual and where it
-stalled (a :class:`~airship_cli.errors.RunError`, exit 1: the input was valid, the run failed).
+:func:`find_start` first runs the engine's Newton corrector from the start guesses (the scenario's
+``start`` values; for the airship the grid of airspeeds and angles of attack below): the first trim
+inside the model's valid domain (:mod:`airship_cli.model.domain`) is taken as it is (the V = 0 root
+is not; a generic model's guess only when it already is an equilibrium). Only when Newton reaches
+none does the search run (and import ``scipy.optimize``): bounded ``least_squares`` from every guess
+first, then Powell's hybrid method (``hybr``, MINPACK's ``fsolve``) and Levenberg-Marquardt (``lm``)
+from the same guesses: a local minimum of ‖f‖ that stalls one solver is often passed by another.
+When all fail, :func:`find_start` reports the best residual and where it stalled (a
+:class:`~airship_cli.errors.RunError`, exit 1: the input was valid, the run failed).
 """
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from airship_cli.errors import RunError
+from airship_cli.continuation import ContinuationSettings, Evaluator, correct
+from airship_cli.errors import ConvergenceError, RunError, ScenarioError
 from airship_cli.maneuver.problem import ManeuverProblem
+from airship_cli.model.domain import TRIM_DOMAIN_TEXT, trim_box, trim_in_domain
+from airship_cli.scenario.callables import ModelFunctionError
 
 # default guesses for the search (SI): airspeeds and angles of attack tried in turn
 _SEARCH_SPEEDS = (12.0, 15.0, 8.0, 18.0, 5.0, 22.0)
 _SEARCH_ALPHAS = (0.0, -0.05, 0.05, -0.1, 0.1)
 _DEFAULT_CONTROL = {"throttle": 0.3}
-MIN_AIRSPEED = 0.5  # m/s
 SEARCH_ITERATIONS = 60  # per guess; a guess that has not converged by then rarely does
 FOUND = 1e-5            # ‖f‖ below which a searched point is handed to the Newton corrector
 FALLBACK_METHODS = ("hybr", "lm")   # scipy.optimize.root methods tried after least_squares
@@ -86,8 +93,42 @@ def _guesses(mp: ManeuverProblem) -> list[np.ndarray]:
     return guesses
 
 
+def correction_settings(mp: ManeuverProblem) -> ContinuationSettings:
+    """The engine settings of the scenario's Newton correction at a fixed parameter (its tolerance)."""
+    return ContinuationSettings(newton_tol=mp.scenario.newton_tol)
+
+
+_SOLVER_FAILURES = (ConvergenceError, ValueError, FloatingPointError, np.linalg.LinAlgError)
+
+
+def newton_start(mp: ManeuverProblem, lam0: float, guess: np.ndarray) -> np.ndarray | None:
+    """The engine's Newton correction of ``guess`` at ``lam0``: the trim when it converges to one inside
+    the model's valid domain, else None. A generic model has no valid domain that would tell a far-off
+    root from the one meant (the CO-oxidation guess of issue 18 runs to negative concentrations): its
+    guess is taken only when it already solves f = 0 to the tolerance, else the search decides."""
+    try:
+        with np.errstate(all="ignore"):
+            u, info = correct(mp.problem, guess, lam0, correction_settings(mp))
+    except _SOLVER_FAILURES:
+        return None
+    if mp.layout is None and info.iterations > 0:
+        return None
+    return u if np.all(np.isfinite(u)) and _plausible(mp, u, lam0, with_controls=True) else None
+
+
+def newton_from_guesses(mp: ManeuverProblem, lam0: float) -> np.ndarray | None:
+    """The first plausible trim (equilibrium) the engine's Newton reaches from the start guesses, in
+    the search's order (the airship: the user's guess, then the grid of airspeeds and angles of
+    attack); None when it reaches none (e.g. only the trivial V = 0 root)."""
+    for guess in _guesses(mp):
+        u = newton_start(mp, lam0, guess)
+        if u is not None:
+            return u
+    return None
+
+
 def _least_squares(mp: ManeuverProblem, lam0: float, jacobian):
-    from scipy.optimize import least_squares  # loaded when a search runs (airship validate does not)
+    from scipy.optimize import least_squares  # loaded only when a search runs (Newton from the guess failed)
 
     residual = mp.problem.residual
 
@@ -99,7 +140,7 @@ def _least_squares(mp: ManeuverProblem, lam0: float, jacobian):
 
 
 def _root(mp: ManeuverProblem, lam0: float, jacobian, method: str):
-    from scipy.optimize import root
+    from scipy.optimize import root  # loaded only when a search runs
 
     residual = mp.problem.residual
     options = {"maxfev": 20 * SEARCH_ITERATIONS, "xtol": 1e-14} if method == "hybr" else \
@@ -113,8 +154,6 @@ def _root(mp: ManeuverProblem, lam0: float, jacobian, method: str):
 def search(mp: ManeuverProblem, lam0: float, tol: float = 1e-10,
            methods: tuple[str, ...] = ("least_squares", *FALLBACK_METHODS)) -> StartSearch:
     """Each method from every guess in turn, until ‖f‖ < tol; the best finite, plausible point."""
-    from airship_cli.continuation import Evaluator
-
     evaluator = Evaluator(mp.problem)
 
     def jacobian(u: np.ndarray) -> np.ndarray:
@@ -127,12 +166,12 @@ def search(mp: ManeuverProblem, lam0: float, tol: float = 1e-10,
         for guess in _guesses(mp):
             runs += 1
             try:
-                with np.errstate(all="ignore") if method != "least_squares" else _as_is():
+                with np.errstate(all="ignore") if method != "least_squares" else contextlib.nullcontext():
                     x = solve(guess)
                     norm = float(np.linalg.norm(mp.problem.residual(x, lam0)))
             except (ValueError, FloatingPointError, np.linalg.LinAlgError):
                 continue
-            if np.all(np.isfinite(x)) and norm < best_norm and _plausible(mp, x):
+            if np.all(np.isfinite(x)) and norm < best_norm and _plausible(mp, x, lam0, with_controls=False):
                 best, best_norm, best_method = x, norm, method
             if best_norm < tol:
                 return StartSearch(best, best_norm, best_method, runs)
@@ -142,15 +181,13 @@ def search(mp: ManeuverProblem, lam0: float, tol: float = 1e-10,
 
 
 def search_start(mp: ManeuverProblem, lam0: float, tol: float = 1e-10) -> np.ndarray | None:
-    """Least-squares search from a few guesses; the best point with a small residual, or None."""
+    """Newton from the start guesses, else a least-squares search from them: the trim, or the best
+    point with a small residual, or None."""
+    newton = newton_from_guesses(mp, lam0)
+    if newton is not None:
+        return newton
     found = search(mp, lam0, tol, methods=("least_squares",))
     return found.point if found.found else None
-
-
-def _as_is():
-    import contextlib
-
-    return contextlib.nullcontext()
 
 
 def _point_text(mp: ManeuverProblem, u: np.ndarray) -> str:
@@ -160,13 +197,17 @@ def _point_text(mp: ManeuverProblem, u: np.ndarray) -> str:
 
 
 def find_start(mp: ManeuverProblem, lam0: float) -> np.ndarray:
-    """A point near a trim (equilibrium) at ``lam0`` for the Newton corrector; RunError when none is found."""
+    """The trim (equilibrium) at ``lam0`` by Newton from the start guesses, or a point near one found by
+    the search, for the Newton corrector; RunError when none is found."""
+    newton = newton_from_guesses(mp, lam0)
+    if newton is not None:
+        return newton
     found = search(mp, lam0)
     if found.found:
         return found.point
     q = mp.scenario.parameter.quantity
     methods = ", ".join(("least_squares", *FALLBACK_METHODS))
-    box = " (V ≥ 0.5 m/s, |α|, |β|, |φ|, |θ| < 90°)" if mp.layout is not None else ""
+    box = f" ({TRIM_DOMAIN_TEXT})" if mp.layout is not None else ""
     stalled = (f"the best residual ‖f‖ = {found.residual_norm:.3g} ({found.method}) at {_point_text(mp, found.point)}"
                if found.point is not None else f"no solver returned a finite, plausible point{box}")
     raise RunError(f"no {what_is_sought(mp)} found at {q.key} = {q.to_user(lam0):g}: {found.runs} runs of "
@@ -175,26 +216,24 @@ def find_start(mp: ManeuverProblem, lam0: float) -> np.ndarray:
 
 
 def _bounds(mp: ManeuverProblem) -> tuple[np.ndarray, np.ndarray]:
-    """Search box: airspeed at least MIN_AIRSPEED (the trivial V = 0 'trim' is not a flight)."""
-    n = mp.problem.n_unknowns
-    lower, upper = np.full(n, -np.inf), np.full(n, np.inf)
+    """Search box: the model's valid domain for a trim (the trivial V = 0 'trim' is not a flight)."""
     if mp.layout is not None:
-        names = list(mp.problem.unknown_names)
-        lower[names.index("V")] = MIN_AIRSPEED
-        for name in ("alpha", "beta", "phi", "theta"):
-            lower[names.index(name)], upper[names.index(name)] = -math.pi / 2, math.pi / 2
-    return lower, upper
+        return trim_box(mp.problem.unknown_names)
+    n = mp.problem.n_unknowns
+    return np.full(n, -np.inf), np.full(n, np.inf)
 
 
-def _plausible(mp: ManeuverProblem, u: np.ndarray) -> bool:
-    """Reject trims with negative airspeed or angles wrapped past ±180 degrees."""
+def _plausible(mp: ManeuverProblem, u: np.ndarray, lam: float, with_controls: bool) -> bool:
+    """Reject trims outside the model's valid domain: too slow, angles wrapped past ±90°, and
+    ``with_controls`` a surface deflected past 90° or a tilt past 180°. Newton's full steps can run far
+    from the guess to such a root (the tight turn of issue 13 from V = 12 m/s: aileron −121°), so its
+    root must lie in the whole domain; the search stays near its guesses, and what it finds keeps being
+    judged by the states alone (a scenario whose only trims deflect a surface past 90° still runs, and
+    its limits report the surface)."""
     if mp.layout is None:
         return True
-    names = list(mp.problem.unknown_names)
-    if u[names.index("V")] < MIN_AIRSPEED:
-        return False
-    angles = [names.index(n) for n in ("alpha", "beta", "phi", "theta")]
-    return bool(np.all(np.abs(u[angles]) < math.pi / 2))
+    x, controls, _ = mp.layout.split(u, lam)
+    return trim_in_domain(x, controls if with_controls else None)
 
 
 def check_model_at_start(scenario) -> float:
@@ -204,9 +243,6 @@ def check_model_at_start(scenario) -> float:
     the wrong number of values (e.g. a 2-state function declared with 3 states), or a ``batched: true``
     model that is not vectorised, is a :class:`~airship_cli.errors.ScenarioError` naming the key
     (exit 2). The same failures in a run are run failures (exit 1)."""
-    from airship_cli.errors import ScenarioError
-    from airship_cli.scenario.callables import ModelFunctionError
-
     system = scenario.system
     names = system.state_names
     x0 = np.array([float(scenario.start_states.get(n, 0.0)) for n in names])

@@ -7,6 +7,7 @@ import numpy as np
 from airship_cli.model import equations as eq
 from airship_cli.model.dynamics import model_inputs, state_derivative, state_derivative_reference
 from airship_cli.model.names import N_CONTROLS, N_INPUTS, N_STATES
+
 COMPLEX_STEP = eq.COMPLEX_STEP
 
 

@@ -32,7 +32,9 @@ class Control:
 
     ``lower_key``/``upper_key`` are dotted keys of the vehicle file (``propulsion.tilt_min_deg``); a
     symmetric control has one key for its magnitude (``upper_key``; limits ±value, ``lower_key`` None).
-    ``key_to_si`` turns the file's value into SI (``DEG`` for ``_deg`` keys)."""
+    ``key_to_si`` turns the file's value into SI (``DEG`` for ``_deg`` keys). ``domain`` is the largest
+    magnitude the model describes (a surface deflection below 90°, a tilt up to 180°; None: unbounded),
+    part of the model's valid domain (:mod:`airship_cli.model.domain`)."""
 
     name: str
     symbol: str
@@ -41,6 +43,7 @@ class Control:
     upper_key: str
     lower_key: str | None = None
     key_to_si: float = 1.0
+    domain: float | None = None
 
     @property
     def symmetric(self) -> bool:
@@ -68,13 +71,18 @@ NAVIGATION = (
     Quantity("y_E", "y_E", "m", "m"),
     Quantity("z_E", "z_E", "m", "m"),
 )
+SURFACE_DOMAIN = math.pi / 2      # a surface deflected 90° or more is not a deflection the model describes
+TILT_DOMAIN = math.pi             # the thrust line's tilt wraps at ±180°
 CONTROLS = (
     Control("throttle", "η", "-", "-", lower_key="propulsion.throttle_min", upper_key="propulsion.throttle_max"),
-    Control("elevator", "δe", "rad", "deg", upper_key="limits.fin_deflection_deg", key_to_si=DEG),
-    Control("aileron", "δa", "rad", "deg", upper_key="limits.fin_deflection_deg", key_to_si=DEG),
-    Control("rudder", "δr", "rad", "deg", upper_key="limits.fin_deflection_deg", key_to_si=DEG),
+    Control("elevator", "δe", "rad", "deg", upper_key="limits.fin_deflection_deg", key_to_si=DEG,
+            domain=SURFACE_DOMAIN),
+    Control("aileron", "δa", "rad", "deg", upper_key="limits.fin_deflection_deg", key_to_si=DEG,
+            domain=SURFACE_DOMAIN),
+    Control("rudder", "δr", "rad", "deg", upper_key="limits.fin_deflection_deg", key_to_si=DEG,
+            domain=SURFACE_DOMAIN),
     Control("tilt", "ζ", "rad", "deg", lower_key="propulsion.tilt_min_deg", upper_key="propulsion.tilt_max_deg",
-            key_to_si=DEG),
+            key_to_si=DEG, domain=TILT_DOMAIN),
 )
 OUTPUTS = (
     Quantity("gamma", "γ", "rad", "deg"),

@@ -1,24 +1,38 @@
 """Trims and control schedules from branches: continuation scenarios (run once, cached) or result files.
 
-A picked trim is always re-corrected with the engine's Newton solver on the source's own problem, so
-the simulation starts from an exact equilibrium of the vehicle the trim belongs to.
+A picked trim comes from the trim service (:mod:`airship_cli.maneuver.trims`): re-corrected with the
+engine's Newton solver on the source's own problem, so the simulation starts from an exact equilibrium
+of the vehicle the trim belongs to.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import numpy as np
 
+from airship_cli import model
+from airship_cli.continuation.periodic.mesh import Mesh
 from airship_cli.errors import ConvergenceError, InputError, ScenarioError
+from airship_cli.maneuver import build_problem, run_continuation
+from airship_cli.maneuver.analysis import designed_points
+from airship_cli.maneuver.convert import feasibility
+from airship_cli.maneuver.result import NO_MARGIN
+from airship_cli.maneuver.trims import branch_unknowns, correct_trim, trim_at, trim_at_point, trim_at_special
+from airship_cli.model.names import CONTROL_NAMES, N_STATES
+from airship_cli.results import read_result
+from airship_cli.scenario import load_scenario, scenario_from_text
 from airship_cli.simulation.spec import BranchSource, Pick, ScheduleRef, TrimRef, Where
+from airship_cli.yamlio import read_input_text
 
 _CACHE: dict[tuple, object] = {}
 
 
 @dataclass(frozen=True)
 class Trim:
-    """An exact trim of a vehicle: 8 states, 5 controls, density; its stability and feasibility."""
+    """An exact trim of a vehicle: its states, controls (the model's table), density; its stability and
+    feasibility."""
 
     label: str
     states: np.ndarray
@@ -44,7 +58,7 @@ class Trim:
 
 @dataclass(frozen=True)
 class Schedule:
-    """Controls (N, 5) against a monotone increasing axis (density kg/m³, altitude m or time s)."""
+    """Controls (N, N_CONTROLS) against a monotone increasing axis (density kg/m³, altitude m or time s)."""
 
     label: str
     against: str
@@ -68,15 +82,11 @@ def _fail(where: Where, message: str) -> ScenarioError:
 
 def source_of(ref: BranchSource, where: Where) -> _Source:
     """The source's problem and branch (runs the continuation of a scenario once per process)."""
-    from airship_cli.maneuver import build_problem
-
     scenario, branch = _scenario_and_branch(ref, where)
     return _Source(build_problem(scenario), branch)
 
 
 def _input_texts(scenario) -> tuple[bytes | None, ...]:
-    from pathlib import Path
-
     out = []
     for path in getattr(scenario.system, "input_files", ()):
         try:
@@ -89,10 +99,6 @@ def _input_texts(scenario) -> tuple[bytes | None, ...]:
 def cached_scenario(path):
     """``load_scenario`` once per file text in this process (building a vehicle is not free); an
     entry is reused only while the files the scenario was built from (its vehicle file) are unchanged."""
-    from airship_cli.errors import InputError
-    from airship_cli.scenario import load_scenario
-    from airship_cli.yamlio import read_input_text
-
     try:
         text = read_input_text(path)      # bounded, and never blocks on a pipe
     except InputError:
@@ -111,8 +117,6 @@ def _scenario_and_branch(ref: BranchSource, where: Where):
         scenario = cached_scenario(ref.path)
         key = ("scenario", str(ref.path), scenario.text, scenario.system.vehicle.source_text)
         if key not in _CACHE:
-            from airship_cli.maneuver import run_continuation
-
             try:
                 _CACHE[key] = run_continuation(scenario)
             except InputError as exc:
@@ -122,10 +126,6 @@ def _scenario_and_branch(ref: BranchSource, where: Where):
 
 
 def _stored(ref: BranchSource, where: Where):
-    from airship_cli.model import vehicle_from_text
-    from airship_cli.results import read_result
-    from airship_cli.scenario import scenario_from_text
-
     result = read_result(ref.path)
     if ref.branch not in result.branches:
         raise _fail(where, f"no branch '{ref.branch}' in {ref.path.name}")
@@ -136,7 +136,7 @@ def _stored(ref: BranchSource, where: Where):
     if not scenario.is_airship:
         raise _fail(where, f"{ref.path.name} is not an airship result")
     if result.vehicle_text:
-        vehicle = vehicle_from_text(result.vehicle_text, f"{ref.path} (stored vehicle)")
+        vehicle = model.vehicle_from_text(result.vehicle_text, f"{ref.path} (stored vehicle)")
         scenario = replace(scenario, system=replace(scenario.system, vehicle=vehicle))
     return scenario, result.branches[ref.branch]
 
@@ -147,26 +147,20 @@ def _stored(ref: BranchSource, where: Where):
 
 def resolve_trim(ref: TrimRef) -> tuple[Trim, list[str]]:
     """The exact trim a reference names, and warnings (unstable, infeasible, fallbacks)."""
-    from airship_cli.maneuver.run import start_point
-
     if ref.cycle is not None:
         return _cycle_start(ref)
     src = source_of(ref.source, ref.where)
     mp = src.problem
     warnings: list[str] = []
     if ref.at is not None:
-        scenario = replace(mp.scenario, parameter=replace(mp.scenario.parameter, start=float(ref.at)))
-        from airship_cli.maneuver import build_problem
-
-        mp = build_problem(scenario)
         try:
-            u, lam = start_point(mp)
+            mp, u = trim_at(mp.scenario, float(ref.at))
         except InputError as exc:
             raise _fail(ref.where, exc.message) from None
+        lam = mp.scenario.parameter.start
         text = f"{mp.scenario.parameter.quantity.key} = {mp.scenario.parameter.quantity.to_user(lam):g}"
     else:
         u, lam, text = _picked(src, ref.pick, ref.where, warnings)
-        u = _correct(mp, u, lam, ref.where)
     trim = _trim(mp, u, lam, f"{ref.source.label}, {text}")
     if not trim.stable:
         warnings.append(f"trim {trim.label} is unstable ({trim.n_unstable} eigenvalue(s) with positive real part)")
@@ -179,11 +173,6 @@ def _cycle_start(ref: TrimRef) -> tuple[Trim, list[str]]:
     """A point of a stored limit cycle as the start of a flight: the state at the cycle's phase, the
     fixed controls it is flown at; its "eigenvalues" are the Floquet exponents log(μ)/T (the
     trivial one 0), so that stability means the cycle's."""
-    from airship_cli import model
-    from airship_cli.continuation.periodic.mesh import Mesh
-    from airship_cli.maneuver import build_problem
-    from airship_cli.results import read_result
-
     scenario, _ = _stored(ref.source, ref.where)
     pick = ref.cycle
     record = read_result(ref.source.path).cycles[pick.name]
@@ -206,35 +195,37 @@ def _cycle_start(ref: TrimRef) -> tuple[Trim, list[str]]:
     return trim, warnings
 
 
-def _unknowns(mp, states, controls) -> np.ndarray:
-    return np.concatenate([np.asarray(states, float), np.asarray(controls, float)[mp.layout.free_index]])
-
-
 def _picked(src: _Source, pick: Pick, where: Where, warnings: list[str]):
+    """The exact trim (unknowns, parameter, label) of a pick: the trim service's, at the branch point or
+    special point picked, or Newton from the branch's interpolation at a parameter value."""
+    try:
+        return (*_picked_trim(src, pick, where, warnings), pick.text)
+    except ConvergenceError as exc:
+        raise _fail(where, f"the picked trim does not converge (residual norm {exc.residual_norm:.3g})") from None
+
+
+def _picked_trim(src: _Source, pick: Pick, where: Where, warnings: list[str]) -> tuple[np.ndarray, float]:
     branch, mp = src.branch, src.problem
     if pick.kind == "parameter":
-        return (*_at_parameter(src, float(pick.value), pick.index, where), pick.text)
+        u, lam = _at_parameter(src, float(pick.value), pick.index, where)
+        return correct_trim(mp, u, lam), lam
     if pick.kind == "special":
         want = str(pick.value)
         points = [sp for sp in branch.special_points if want in (sp.kind, sp.name)]
         if len(points) <= pick.index:
             found = ", ".join(f"{sp.kind} {sp.name}".strip() for sp in branch.special_points) or "none"
             raise _fail(where, f"no special point '{want}' #{pick.index} on the branch (found: {found})")
-        sp = points[pick.index]
-        return _unknowns(mp, sp.states, sp.controls), sp.parameter, pick.text
+        return trim_at_special(mp, points[pick.index])
     if pick.kind == "point":
         i = int(pick.value)
         if not 0 <= i < len(branch):
             raise _fail(where, f"point {i} is not on the branch (0 .. {len(branch) - 1})")
     else:
         i = _designed_index(branch, pick, where, warnings)
-    return _unknowns(mp, branch.states[i], branch.controls[i]), float(branch.parameter[i]), pick.text
+    return trim_at_point(mp, branch, i)
 
 
 def _designed_index(branch, pick: Pick, where: Where, warnings: list[str]) -> int:
-    from airship_cli.maneuver.analysis import designed_points
-    from airship_cli.maneuver.result import NO_MARGIN
-
     for point in designed_points(branch):
         if point.label == pick.value:
             return point.index
@@ -266,10 +257,10 @@ def _at_parameter(src: _Source, value: float, occurrence: int, where: Where):
                         f"passage {occurrence + 1}")
         raise _fail(where, f"{text} is not on the branch (it spans {p.min():.6g} .. {p.max():.6g})")
     i, w = hits[occurrence]
-    u0 = _unknowns(mp, branch.states[i], branch.controls[i])
+    u0 = branch_unknowns(mp, branch.states[i], branch.controls[i])
     if w == 0.0:
         return u0, value
-    u1 = _unknowns(mp, branch.states[i + 1], branch.controls[i + 1])
+    u1 = branch_unknowns(mp, branch.states[i + 1], branch.controls[i + 1])
     return (1.0 - w) * u0 + w * u1, value
 
 
@@ -286,25 +277,11 @@ def crossings(p: np.ndarray, value: float) -> list[tuple[int, float]]:
     return sorted(hits)
 
 
-def _correct(mp, u, lam: float, where: Where) -> np.ndarray:
-    from airship_cli.continuation import correct
-    from airship_cli.maneuver.run import settings_for
-
-    try:
-        exact, _ = correct(mp.problem, u, lam, settings_for(mp.scenario, mp, +1))
-    except ConvergenceError as exc:
-        raise _fail(where, f"the picked trim does not converge (residual norm {exc.residual_norm:.3g})") from None
-    return exact
-
-
 def _trim(mp, u, lam, label: str) -> Trim:
-    from airship_cli import model
-    from airship_cli.maneuver.convert import feasibility
-
     layout = mp.layout
     x, controls, density = layout.split(np.asarray(u, float), lam)
     density = float(density)
-    jac = model.state_jacobian(x, controls, density, layout.vehicle)[:, :8]
+    jac = model.state_jacobian(x, controls, density, layout.vehicle)[:, :N_STATES]
     outs = np.asarray(model.outputs(x, controls, density, layout.vehicle), float)
     ok = feasibility(mp, x[None, :], controls[None, :], outs[None, :])[0]
     return Trim(label=label, states=np.array(x, float), controls=np.array(controls, float), density=density,
@@ -319,8 +296,6 @@ def _trim(mp, u, lam, label: str) -> Trim:
 def resolve_schedule(ref: ScheduleRef) -> Schedule:
     """The control table of a schedule, monotone increasing on its axis."""
     if ref.against == "time":
-        from airship_cli.model import CONTROL_NAMES
-
         table = np.full((len(ref.table_time), len(CONTROL_NAMES)), np.nan)
         for name, values in ref.table.items():
             table[:, CONTROL_NAMES.index(name)] = values

@@ -5,7 +5,8 @@ from __future__ import annotations
 import math
 
 from airship_cli.maneuver import build_problem
-from airship_cli.maneuver.start import MIN_AIRSPEED, search_start
+from airship_cli.maneuver.start import search_start
+from airship_cli.model.domain import MIN_AIRSPEED
 from airship_cli.resources import scenarios_dir
 from airship_cli.scenario import load_scenario
 
