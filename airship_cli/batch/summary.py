@@ -7,7 +7,8 @@ counts and row indices ``1``):
   ``sweep_yaml`` (the sweep files' text);
 - ``/tasks``: one row per task: ``name``, ``kind``, ``status``, ``file``, ``error``, ``error_type``,
   ``worker``, ``note`` (a simulation's flight status and phases), ``elapsed_s``, ``n_points``,
-  ``n_stable_feasible``, ``special_counts`` (N, 5; ``names`` LP, H, BP, SAT, USER),
+  ``n_stable_feasible``, ``special_counts`` (N, K; ``names`` the counted kinds of the table of
+  kinds: LP, H, BP, SAT, USER),
   ``parameter_name``, ``parameter_unit``; for sweeps ``sweep_values`` (N, K; SI, ``names`` the sweep
   keys, ``units``), ``sweep_values_as_written`` (the file's units) and ``sweep_text`` (N, K strings);
 - ``/special_points`` and ``/designed_points``: one row per point, ``task`` the row in ``/tasks``;
@@ -29,16 +30,16 @@ import yaml
 
 from airship_cli import __version__
 from airship_cli.batch.digest import ENVELOPE, ENVELOPE_UNITS, TaskDigest
+from airship_cli.continuation.kinds import counted_labels
 from airship_cli.results.atomic import atomic_path
 from airship_cli.results.h5io import SCHEMA_VERSION, strings, write_column, write_strings, write_tool_attrs
 from airship_cli.results.records import BatchSummary  # re-exported: the record (results/ is the sink)
 from airship_cli.results.summary import KIND_BATCH, read_summary  # re-exported (the reader of summary.h5)
 from airship_cli.units import DIMENSIONS, UNITS
 
-__all__ = ["KIND_BATCH", "SCHEMA_VERSION", "SPECIAL_KINDS", "BatchSummary", "continuation_rows", "key_unit",
+__all__ = ["KIND_BATCH", "SCHEMA_VERSION", "BatchSummary", "continuation_rows", "key_unit",
            "read_summary", "write_summary"]
 
-SPECIAL_KINDS = ("LP", "H", "BP", "SAT", "USER")
 COUNT = "1"        # the unit of counts and row indices
 
 
@@ -112,10 +113,11 @@ def _write_tasks(f: h5py.File, report) -> None:
     write_column(g, "elapsed_s", [o.elapsed_s for o in outcomes], "s")
     write_column(g, "n_points", [d.n_points if d else -1 for d in rows], COUNT, dtype=np.int64)
     write_column(g, "n_stable_feasible", [d.n_stable_feasible if d else -1 for d in rows], COUNT, dtype=np.int64)
-    counts = [[sum(p.kind == k for p in d.special_points) if d else -1 for k in SPECIAL_KINDS] for d in rows]
-    ds = g.create_dataset("special_counts", data=np.array(counts, dtype=np.int64).reshape(len(rows), 5))
-    ds.attrs["names"] = strings(SPECIAL_KINDS)
-    ds.attrs["units"] = strings([COUNT] * len(SPECIAL_KINDS))
+    counted = counted_labels()   # the counted kinds of the table of kinds: LP, H, BP, SAT, USER, …
+    counts = [[sum(p.kind == k for p in d.special_points) if d else -1 for k in counted] for d in rows]
+    ds = g.create_dataset("special_counts", data=np.array(counts, dtype=np.int64).reshape(len(rows), len(counted)))
+    ds.attrs["names"] = strings(counted)
+    ds.attrs["units"] = strings([COUNT] * len(counted))
     write_strings(g, "parameter_name", (d.parameter_name if d else "" for d in rows))
     write_strings(g, "parameter_unit", (d.parameter_unit if d else "" for d in rows))
     if report.plan.sweep_keys:

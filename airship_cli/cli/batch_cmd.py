@@ -23,6 +23,7 @@ from airship_cli.cli.common import (
     report_errors,
     styled,
 )
+from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.errors import InputError
 
 EXIT_INTERRUPTED = 130
@@ -143,8 +144,7 @@ def sweep_points_table(report) -> Table:
                   title_justify="left")
     for key in keys:
         table.add_column(key, justify="right")
-    kinds = list(dict.fromkeys(p.kind if p.kind in ("H", "LP", "BP") else p.name
-                               for d in digests if d is not None for p in d.special_points))
+    kinds = list(dict.fromkeys(_column(p) for d in digests if d is not None for p in d.special_points))
     for kind in kinds:
         table.add_column(kind, justify="right", overflow="fold")
     for task, d in zip(report.plan.tasks, digests, strict=True):
@@ -152,11 +152,17 @@ def sweep_points_table(report) -> Table:
         row = [fmt(values[k]) if isinstance(values.get(k), int | float) else str(values.get(k, "")) for k in keys]
         for kind in kinds:
             found = [] if d is None else [p for p in d.special_points
-                                          if (p.kind if p.kind in ("H", "LP", "BP") else p.name) == kind]
+                                          if _column(p) == kind]
             row.append(", ".join(_value_text(p.parameter, unit) + (f" ({p.criticality[:-8]})" if p.criticality
                                                                    else "") for p in found) or "–")
         table.add_row(*row)
     return table
+
+
+def _column(point) -> str:
+    """The sweep table's column of a special point: its kind, or its name for kinds told apart by
+    name (``Kind.named``: saturations and events)."""
+    return point.name if kind_row(point.kind).named else point.kind
 
 
 def _default_output(paths: list[Path]) -> Path:

@@ -9,6 +9,7 @@ import numpy as np
 from rich.console import Group
 from rich.table import Table
 
+from airship_cli.continuation.kinds import branch_fields
 from airship_cli.display_names import SYMBOLS, to_display
 from airship_cli.maneuver.analysis import designed_points, intervals, stable_feasible
 from airship_cli.maneuver.intervals import WHAT as LOCATED
@@ -80,7 +81,9 @@ def _special_points_page(branch: TrimBranch, cols: list[str], page: int, pages: 
     table.add_column(label(branch.parameter_name, branch.parameter_unit, symbols), justify="right", overflow="fold")
     for name in cols:
         table.add_column(label(name, _unit_of(branch, name), symbols), justify="right", overflow="fold")
-    table.add_column("ω [rad/s]", justify="right", overflow="fold")
+    fields = [f for f in branch_fields(sp.kind for sp in branch.special_points) if f.shown]
+    for f in fields:
+        table.add_column(f.heading, justify="right", overflow="fold")
     table.add_column("note", overflow="fold")
     for sp in branch.special_points:
         param, _ = to_display(sp.parameter, branch.parameter_unit)
@@ -89,9 +92,10 @@ def _special_points_page(branch: TrimBranch, cols: list[str], page: int, pages: 
             got = _value(branch, name, sp.states, sp.controls, sp.outputs)
             row.append(fmt(got[0]) if got else "–")
         note = sp.criticality or ("" if sp.converged else "not converged")
-        if sp.kind == "H" and not sp.converged:
+        if sp.criticality and not sp.converged:
             note = (note + ", not converged").strip(", ")
-        row += [fmt(sp.frequency), note]
+        row += [fmt(sp.value(f.name)) for f in fields]
+        row.append(note)
         table.add_row(*row)
     return table
 

@@ -13,11 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from airship_cli.continuation.kinds import kinds
 from airship_cli.maneuver.analysis import intervals, stable_feasible
 from airship_cli.maneuver.result import TrimBranch
 
-STABILITY_KINDS = frozenset({"H", "LP", "BP"})
-FEASIBILITY_KINDS = frozenset({"SAT"})
 WHAT = ("stable", "feasible", "stable and feasible")
 
 
@@ -39,13 +38,23 @@ class LocatedInterval:
         return self.last - self.first + 1
 
 
+def stability_kinds() -> frozenset[str]:
+    """The kinds whose located points end a stable interval (``Kind.ends_stability``: H, LP, BP)."""
+    return frozenset(k.label for k in kinds() if k.ends_stability)
+
+
+def feasibility_kinds() -> frozenset[str]:
+    """The kinds whose located points end a feasible interval (``Kind.ends_feasibility``: SAT)."""
+    return frozenset(k.label for k in kinds() if k.ends_feasibility)
+
+
 def _mask_and_kinds(branch: TrimBranch, what: str) -> tuple[np.ndarray, frozenset[str]]:
     if what == "stable":
-        return np.asarray(branch.stable, bool), STABILITY_KINDS
+        return np.asarray(branch.stable, bool), stability_kinds()
     if what == "feasible":
-        return np.asarray(branch.feasible, bool), FEASIBILITY_KINDS
+        return np.asarray(branch.feasible, bool), feasibility_kinds()
     if what == "stable and feasible":
-        return stable_feasible(branch), STABILITY_KINDS | FEASIBILITY_KINDS
+        return stable_feasible(branch), stability_kinds() | feasibility_kinds()
     raise ValueError(f"unknown interval kind {what!r}; expected one of {', '.join(WHAT)}")
 
 

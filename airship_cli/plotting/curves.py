@@ -14,6 +14,8 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.lines import Line2D
 
+from airship_cli.continuation.kinds import kind as kind_row
+from airship_cli.continuation.kinds import kinds
 from airship_cli.plotting import style
 from airship_cli.plotting.labels import LABEL_GID
 from airship_cli.plotting.sources import Quantity, Source, point_value
@@ -64,16 +66,16 @@ def draw_fixed_density_only(ax, source: Source, x: Quantity, y: Quantity) -> set
     return {"fixed_density_only"}
 
 
-CRITICALITY = {"subcritical": "H sub", "supercritical": "H super"}
+CRITICALITY = {"subcritical": "sub", "supercritical": "super"}
 
 
 def point_text(point) -> str:
-    """A marker's text: the event's name, or the kind; a Hopf with its criticality (first Lyapunov coefficient)."""
-    if point.kind in ("SAT", "USER"):
+    """A marker's text: the name for kinds told apart by name (events: ``Kind.named``), else the
+    kind; a point with a criticality (a Hopf point's first Lyapunov coefficient) says it: "H sub"."""
+    if kind_row(point.kind).named:
         return point.name or point.kind
-    if point.kind == "H":
-        return CRITICALITY.get(getattr(point, "criticality", ""), "H")
-    return point.kind
+    crit = CRITICALITY.get(getattr(point, "criticality", "") or "")
+    return f"{point.kind} {crit}" if crit else point.kind
 
 
 def draw_points(ax, source: Source, x: Quantity, y: Quantity, labelled: set | None = None) -> set[str]:
@@ -89,7 +91,7 @@ def draw_points(ax, source: Source, x: Quantity, y: Quantity, labelled: set | No
         py = y.to_shown([point_value(branch, point, y.name)])[0]
         if not (np.isfinite(px) and np.isfinite(py)):
             continue
-        marker, color = style.POINT_STYLE.get(point.kind, ("o", "black"))
+        marker, color = style.point_style(point.kind)
         ax.plot([px], [py], linestyle="none", marker=marker, markersize=7, markerfacecolor=color,
                 markeredgecolor="black", markeredgewidth=0.6, zorder=5,
                 label=f"_point {point.kind} {point.name}")
@@ -181,15 +183,19 @@ def legend(fig, srcs: Sequence[Source], colors: Sequence[str], used: set[str] = 
         handles += [Line2D([], [], color=c, linewidth=style.LINE_WIDTH, marker=style.marker(i), label=s.label)
                     for i, (s, c) in enumerate(zip(srcs, colors, strict=True))]
     handles += [Line2D([], [], **kwargs) for key, kwargs in _STYLE_HANDLES if key in used]
-    names = {"H": "Hopf (H sub/super: sub-/supercritical)", "LP": "fold (LP)", "BP": "branch point (BP)",
-             "SAT": "saturation", "USER": "event"}
-    for kind in ("H", "LP", "BP", "SAT", "USER"):
-        if kind in used:
-            marker, c = style.POINT_STYLE[kind]
-            handles.append(Line2D([], [], linestyle="none", marker=marker, markerfacecolor=c,
-                                  markeredgecolor="black", markeredgewidth=0.6, label=names[kind]))
+    for row in _kinds_used(used):
+        handles.append(Line2D([], [], linestyle="none", marker=row.marker, markerfacecolor=row.color,
+                              markeredgecolor="black", markeredgewidth=0.6, label=row.legend_text))
     if handles:
         fitting_legend(fig, handles)
+
+
+def _kinds_used(used: set[str]) -> list:
+    """The rows of the table of kinds drawn (in its order), then those of other kinds drawn."""
+    styles = {key for key, _ in _STYLE_HANDLES}
+    rows = [row for row in kinds() if row.label in used]
+    known = {row.label for row in rows}
+    return rows + [kind_row(label) for label in sorted(used - styles - known)]
 
 
 def fitting_legend(fig, handles) -> None:

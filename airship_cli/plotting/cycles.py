@@ -19,7 +19,6 @@ from matplotlib.figure import Figure
 from airship_cli.plotting.style import (
     INFEASIBLE_COLOR,
     LINE_WIDTH,
-    POINT_STYLE,
     STABLE_STYLE,
     UNSTABLE_STYLE,
     axis_label,
@@ -28,6 +27,7 @@ from airship_cli.plotting.style import (
     grid,
     grid_height,
     new_figure,
+    point_style,
     symbol,
     unit_label,
 )
@@ -35,7 +35,6 @@ from airship_cli.plotting.style import (
 CYCLE_COLOR = "#2ca02c"
 EQUILIBRIA_COLOR = "k"
 TRIMS_ALPHA = 0.2   # the constrained branch, faint: its controls vary, the cycles' do not
-CYCLE_POINTS = {"LPC": ("^", "#1f77b4"), "PD": ("v", "#9467bd"), "NS": ("o", "#ff7f0e")}
 N_ORBITS = 6
 
 
@@ -87,11 +86,11 @@ def amplitude_figure(record, trims, title: str) -> Figure:
             _styled_lines(ax, px_cycles, display_values(getattr(b, key)[:, k], unit), b.stable, b.feasible,
                           CYCLE_COLOR)
         for sp in b.special_points:
-            mark, colour = CYCLE_POINTS.get(sp.kind, ("*", "k"))
+            mark, colour = point_style(sp.kind)   # LPC, PD, NS: rows of the table of kinds
             for key in ("state_max", "state_min"):
                 ax.plot(px_cycles[sp.index], display_values(getattr(b, key)[sp.index, k], unit), mark,
                         color=colour, ms=6)
-        hopf_mark, hopf_colour = POINT_STYLE["H"]
+        hopf_mark, hopf_colour = point_style("H")
         ax.plot(px_cycles[0], display_values(0.5 * (b.state_max[0, k] + b.state_min[0, k]), unit), hopf_mark,
                 color=hopf_colour, ms=5, alpha=0.6)
         if trim_index is not None and eq is not None:

@@ -15,6 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.plotting import style
 from airship_cli.plotting.curves import fitting_legend
 
@@ -40,7 +41,7 @@ def _series(summary: Any) -> dict[tuple[str, str, int], list[tuple[int, float, s
         by_kind: dict[tuple[str, str], list[int]] = {}
         for i in idx:
             kind, name = str(sp["kind"][i]), str(sp["name"][i])
-            by_kind.setdefault((kind, name if kind in ("SAT", "USER") else kind), []).append(int(i))
+            by_kind.setdefault((kind, name if kind_row(kind).named else kind), []).append(int(i))
         for (kind, name), rows in by_kind.items():
             rows.sort(key=lambda i: float(sp["parameter"][i]))
             for rank, i in enumerate(rows):
@@ -68,19 +69,22 @@ def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figur
         points.sort(key=lambda p: x_si[p[0]])
         xs = style.display_values([x_si[r] for r, _, _ in points], x_unit)
         ys = style.display_values([p for _, p, _ in points], p_unit)
-        marker, color = style.POINT_STYLE.get(kind, ("o", "black"))
+        marker, color = style.point_style(kind)
         color = color if rank == 0 else style.color(k)
         ax.plot(xs, ys, "-", color=color, linewidth=1.4, label=f"_locus {kind} {name} {rank}")
         for (_, _, crit), px, py in zip(points, xs, ys, strict=True):
             ax.plot([px], [py], linestyle="none", marker=marker, markersize=6, markeredgecolor="black",
                     markerfacecolor="white" if crit == "supercritical" else color, markeredgewidth=0.6,
                     label=f"_point {kind} {name} {crit}")
-        what = {"H": "Hopf locus", "LP": "fold locus", "BP": "branch points"}.get(kind, name)
+        row = kind_row(kind)
+        what = name if row.named else row.locus_text
         handles.append(Line2D([], [], color=color, marker=marker, markeredgecolor="black",
                               label=what + (f" ({rank + 1})" if rank else "")))
-    if any(kind == "H" for kind, _, _ in _series(summary)):
-        handles.append(Line2D([], [], linestyle="none", marker="s", markerfacecolor="white", markeredgecolor="black",
-                              label="open: supercritical Hopf, filled: subcritical"))
+    critical = [kind for kind, _, _ in _series(summary) if "lyapunov" in kind_row(kind).field_names()]
+    if critical:   # kinds with a criticality (Hopf points: the first Lyapunov coefficient)
+        handles.append(Line2D([], [], linestyle="none", marker=style.point_style(critical[0])[0],
+                              markerfacecolor="white", markeredgecolor="black",
+                              label=f"open: supercritical {kind_row(critical[0]).name}, filled: subcritical"))
     ax.set_xlabel(style.axis_label(x_name, x_unit))
     ax.set_ylabel(style.axis_label(p_name, p_unit))
     fig.suptitle(f"{title}: special points against {keys[0]}")

@@ -15,6 +15,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from airship_cli.continuation.kinds import kind
 from airship_cli.display_names import SYMBOLS, to_display
 
 DPI = 100
@@ -33,9 +34,13 @@ UNSTABLE_STYLE = "--"
 LINE_WIDTH = 1.8
 INFEASIBLE_WIDTH = 1.0
 
-# special points: kind -> (marker, colour)
-POINT_STYLE = {"H": ("s", "#d62728"), "LP": ("^", "#1f77b4"), "BP": ("D", "#2ca02c"),
-               "SAT": ("X", "#ff7f0e"), "USER": ("*", "#9467bd")}
+
+def point_style(label: str) -> tuple[str, str]:
+    """(marker, colour) of the points of a kind, from the table of kinds (an unknown kind: a black
+    circle)."""
+    row = kind(label)
+    return row.marker, row.color
+
 
 _RC = {
     "font.family": "DejaVu Sans",

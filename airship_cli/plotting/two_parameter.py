@@ -16,6 +16,8 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from airship_cli.continuation.kinds import LEVEL_CURVE
+from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.errors import AirshipError
 from airship_cli.maneuver.curves import scenario_of
 from airship_cli.plotting.envelope_region import Region, edge_outputs, stable_feasible_region
@@ -23,8 +25,6 @@ from airship_cli.plotting.style import LINE_WIDTH, axis_label, color, display_va
 from airship_cli.plotting.sweep_overlay import SweepLocus, sweep_locus
 
 KIND_COLORS = {"H": "#d62728", "LP": "#1f77b4"}
-CODIM2_STYLE = {"CP": ("P", "#1f77b4"), "BT": ("D", "#2ca02c"), "ZH": ("h", "#9467bd"),
-                "GH": ("*", "#e377c2"), "HH": ("p", "#8c564b")}
 STABLE_FEASIBLE_COLOR = "#2ca02c"
 TURN = ("turn_rate", "turn_radius")
 
@@ -79,9 +79,9 @@ def _draw_curve(ax, curve, tint: str) -> None:
     for p in curve.special_points:
         px = float(display_values(p.parameters[1], curve.parameter_units[1]))
         py = float(display_values(p.parameters[0], curve.parameter_units[0]))
-        if p.kind in CODIM2_STYLE:
-            mark, tone = CODIM2_STYLE[p.kind]
-            ax.plot(px, py, mark, color=tone, ms=10, zorder=5)
+        row = kind_row(p.kind)
+        if row.level == LEVEL_CURVE:   # a codimension-2 point: its marker from the table of kinds
+            ax.plot(px, py, row.marker, color=row.color, ms=10, zorder=5)
             ax.annotate(p.kind, (px, py), textcoords="offset points", xytext=(6, 6), fontsize=9)
         elif p.kind in ("SAT", "H"):  # a limit crossed (or the Hopf pair on a SAT curve): a corner
             ax.plot(px, py, "o", color="black", ms=5, zorder=4)

@@ -7,6 +7,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from airship_cli.continuation.kinds import default_detect
 from airship_cli.units import Unit
 
 LIMIT_SLACK = 1e-9  # relative: bounds reached by located points hold to rounding
@@ -138,7 +139,7 @@ class Scenario:
     steps: Steps | None = None
     max_points: int = 400
     newton_tol: float = 1e-9
-    detect: tuple[str, ...] = ("LP", "H", "BP")
+    detect: tuple[str, ...] = field(default_factory=default_detect)   # labels of the table of kinds
     stop_at: tuple[str, ...] = ()
     switch_branches: bool = False
     max_wall_s: float = 1800.0               # wall-clock budget of each branch (s): stop reason MAX_WALL

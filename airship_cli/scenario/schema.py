@@ -12,6 +12,8 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, StrictBool, field_validator, model_validator
 
+from airship_cli.continuation.kinds import default_detect, selectable_labels
+
 Finite = float  # validated as finite by the model validators below
 
 
@@ -37,10 +39,20 @@ class ContinuationSpec(_Strict):
     step: StepSpec | None = None
     max_points: int = Field(default=400, ge=2, le=1_000_000)
     newton_tol: float = Field(default=1e-9, ge=1e-12, lt=1)   # below 1e-12: not reachable in double precision
-    detect: list[Literal["LP", "H", "BP"]] = ["LP", "H", "BP"]
+    detect: list[str] = Field(default_factory=lambda: list(default_detect()))   # kinds of the table of kinds
     stop_at: list[str] = []   # limit events that end the branch, e.g. V_max
     switch_branches: StrictBool = False   # also continue the other branch through every BP found
     max_wall_s: float = Field(default=1800.0, gt=0, le=1e7)   # wall-clock budget of each branch (s)
+
+    @field_validator("detect")
+    @classmethod
+    def _selectable_kinds(cls, value: list[str]) -> list[str]:
+        valid = selectable_labels()
+        unknown = [label for label in value if label not in valid]
+        if unknown:
+            raise ValueError(f"unknown special-point kind(s) {', '.join(map(repr, unknown))}; "
+                             f"expected a list of {', '.join(valid)}")
+        return value
 
 
 class StartSpec(_Strict):
