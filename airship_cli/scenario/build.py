@@ -8,6 +8,7 @@ from pathlib import Path
 from airship_cli.errors import ScenarioError, VehicleError
 from airship_cli.model import load_vehicle
 from airship_cli.model.atmosphere import MAX_ALTITUDE_M, MIN_ALTITUDE_M, density_from_altitude
+from airship_cli.model.names import N_CONTROLS
 from airship_cli.resources import shipped_vehicles, vehicles_dir
 from airship_cli.scenario.callables import CheckedFunction, load_callable
 from airship_cli.scenario.curves import curve_requests
@@ -29,7 +30,7 @@ from airship_cli.units import UNITS, allowed_keys, split_key
 from airship_cli.yamlio import KeyPath, YamlDocument, dotted, load_yaml, parse_yaml, validate_document
 
 DEFAULT_VEHICLE = "stratospheric_gertler"
-MAX_FREE = 4  # the paper's rule: at most m - 1 of the m = 5 controls
+MAX_FREE = N_CONTROLS - 1  # the paper's rule: at most m - 1 of the m controls (the model's table)
 
 
 class _Checker:
