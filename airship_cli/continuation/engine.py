@@ -139,10 +139,10 @@ def _step(ev: Evaluator, loc: Locator, prev: PointRecord, h: float, st: Continua
     while True:
         res = arclength_corrector(ev, prev.X, prev.t, h, prev.factors, st.newton_tol,
                                   st.newton_max_iter, st.reuse_jacobian, prev.curvature)
-        if res is not None and np.all(np.isfinite(res[0])):   # a NaN/inf point is a failed correction
+        if res is not None and np.isfinite(res[0]).all():   # a NaN/inf point is a failed correction
             X, it, _ = res
             J = ev.jacobian(X)
-            factors = factor_bordered(J, prev.t) if np.all(np.isfinite(J)) else None
+            factors = factor_bordered(J, prev.t) if np.isfinite(J).all() else None
             if factors is not None:
                 t, cos_turn = tangent_from_factors(factors, e_last)
                 if cos_turn >= cos_max:

@@ -115,7 +115,7 @@ def tangent_from_factors(factors, e_last: np.ndarray) -> tuple[np.ndarray, float
     """Unit tangent from the factors of [J; cᵀ], and 1/‖z‖ (= cos of the turn when c is a unit
     tangent, since cᵀz = 1). The tangent satisfies cᵀt > 0."""
     z = _dgetrs(factors[0], factors[1], e_last)[0]
-    c = 1.0 / math.sqrt(z @ z)
+    c = 1.0 / math.sqrt(z.dot(z))
     z *= c
     return z, c
 
@@ -166,10 +166,10 @@ def arclength_corrector(ev: Evaluator, X0: np.ndarray, t0: np.ndarray, h: float,
             if factors is None:
                 return None
         dx = _dgetrs(factors[0], factors[1], g)[0]
-        dx -= (t0 @ dx) * t0
+        dx -= t0.dot(dx) * t0     # ndarray.dot: the numbers of @, with less call overhead
         X -= dx
         dx *= w
-        nrm = math.sqrt(dx @ dx)  # weighted 2-norm, never below the weighted max-norm
+        nrm = math.sqrt(dx.dot(dx))  # weighted 2-norm, never below the weighted max-norm
         if not nrm < math.inf:  # also catches NaN
             break
         if it > 1:

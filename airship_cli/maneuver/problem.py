@@ -268,12 +268,7 @@ def _compiled_residual(spec: TrimSpec, two: bool):
 
     def residual(u: np.ndarray, lam: Any, mu: Any = 0.0) -> np.ndarray:
         if u.ndim == 1 and u.dtype == float_ and isinstance(lam, float) and isinstance(mu, float):
-            p = np.empty(M)
-            p[:N] = u
-            p[N] = lam
-            if two:
-                p[N + 1] = mu
-            return point(pv, base, slots, rows, p)
+            return point(pv, base, slots, rows, u, lam, mu)
         trailing = u.shape[1:]
         u2 = u.reshape(N, -1)
         dtype = float_ if np.result_type(u, lam, mu, float) == float_ else np.dtype(complex)
@@ -296,10 +291,7 @@ def _compiled_jacobian(spec: TrimSpec):
     M = slots.size
 
     def jacobian(u: np.ndarray, lam: float) -> np.ndarray:
-        p = np.empty(M)
-        p[:-1] = u
-        p[-1] = lam
-        return jac(pv, base, slots, rows, p, M)
+        return jac(pv, base, slots, rows, np.asarray(u, dtype=float), float(lam), 0.0, M)
 
     return jacobian
 

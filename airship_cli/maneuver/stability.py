@@ -21,13 +21,15 @@ from dataclasses import replace
 import numpy as np
 
 from airship_cli.maneuver.result import TrimBranch
-from airship_cli.model import state_derivative, state_jacobian, wind_angles
+from airship_cli.model import equations as eq
+from airship_cli.model import state_derivative, wind_angles
 from airship_cli.model.atmosphere import (
     MAX_ALTITUDE_M,
     MIN_ALTITUDE_M,
     altitude_from_density,
     density_from_altitude,
 )
+from airship_cli.model.dynamics import model_inputs
 
 N_STATES = 8
 COMPLEX_STEP = 1e-30
@@ -58,6 +60,15 @@ def _density_sensitivity(x: np.ndarray, controls: np.ndarray, density: np.ndarra
     return (np.real(up) - np.real(down)) / (2.0 * d)
 
 
+def _state_block(x: np.ndarray, controls: np.ndarray, density: np.ndarray, vehicle) -> np.ndarray:
+    """∂f/∂x (8, 8, N) at fixed controls and density: the complex step of the compiled model in the 8 state
+    directions only (model.state_jacobian's first 8 columns, the same numbers)."""
+    X, _ = model_inputs(x, controls, density)
+    out = np.empty((N_STATES, N_STATES, X.shape[1]))
+    eq.first_jacobian_columns(eq.pack(vehicle.params), X, N_STATES, out)
+    return out
+
+
 def altitude_jacobians(states: np.ndarray, controls: np.ndarray, density: np.ndarray, vehicle) -> np.ndarray:
     """(N, 9, 9) Jacobians of [x, h] at fixed controls; states (N, 8), controls (N, 5), density (N,)."""
     x = np.asarray(states, dtype=float).T
@@ -65,7 +76,7 @@ def altitude_jacobians(states: np.ndarray, controls: np.ndarray, density: np.nda
     rho = np.asarray(density, dtype=float).reshape(-1)
     n = rho.size
     out = np.zeros((n, N_STATES + 1, N_STATES + 1))
-    out[:, :N_STATES, :N_STATES] = np.moveaxis(state_jacobian(x, u, rho, vehicle)[:, :N_STATES], -1, 0)
+    out[:, :N_STATES, :N_STATES] = np.moveaxis(_state_block(x, u, rho, vehicle), -1, 0)
     out[:, :N_STATES, N_STATES] = (_density_sensitivity(x, u, rho, vehicle) * density_gradient(rho)).T
     out[:, N_STATES, :N_STATES] = _climb_rate_gradient(x).T
     return out

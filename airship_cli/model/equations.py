@@ -356,11 +356,23 @@ def derivative_columns(pv, X, out):
 def jacobian_columns(pv, X, out):
     """out[:, :, j] = ∂ẋ/∂[x, controls, ρ] (8, 14) at column j of the real X (14, K): complex step, exact
     to rounding (one complex evaluation per input)."""
+    _complex_step_columns(pv, X, N_INPUTS, out)
+
+
+@njit(cache=True)
+def first_jacobian_columns(pv, X, n_dirs, out):
+    """out[:, :n_dirs, j]: the first ``n_dirs`` columns of :func:`jacobian_columns` (the same numbers), e.g.
+    ∂ẋ/∂x alone with n_dirs = 8."""
+    _complex_step_columns(pv, X, n_dirs, out)
+
+
+@register_jitable
+def _complex_step_columns(pv, X, n_dirs, out):
     Z = np.empty((N_INPUTS, 1), dtype=np.complex128)
     for j in range(X.shape[1]):
         for k in range(N_INPUTS):
             Z[k, 0] = X[k, j]
-        for k in range(N_INPUTS):
+        for k in range(n_dirs):
             Z[k, 0] = X[k, j] + 1j * COMPLEX_STEP
             f = _column_rates(pv, Z, 0)
             for i in range(N_STATES):
@@ -454,29 +466,41 @@ def trim_columns(pv, base, slots, rows, P, out):
         _trim_column(pv, base, slots, rows, P, j, v, out)
 
 
+@register_jitable
+def _packed(u, lam, mu, size, dtype):
+    """The packed column [u, λ (, μ)] (size, 1) of one point."""
+    P = np.empty((size, 1), dtype=dtype)
+    for m in range(u.size):
+        P[m, 0] = u[m]
+    P[u.size, 0] = lam
+    if size > u.size + 1:
+        P[u.size + 1, 0] = mu
+    return P
+
+
 @njit(cache=True)
-def trim_point(pv, base, slots, rows, p):
-    """[ẋ, gaps] of one real packed column p (M,)."""
+def trim_point(pv, base, slots, rows, u, lam, mu):
+    """[ẋ, gaps] of one real point: unknowns u (M − 1 or M − 2), parameter λ (and μ where the slots have
+    a second parameter)."""
     out = np.empty((N_STATES + rows.shape[1], 1))
     v = np.empty(base.size)
-    _trim_column(pv, base, slots, rows, p.reshape(p.size, 1), 0, v, out)
+    _trim_column(pv, base, slots, rows, _packed(u, lam, mu, slots.size, np.float64), 0, v, out)
     return out[:, 0]
 
 
 @njit(cache=True)
-def trim_jacobian(pv, base, slots, rows, p, n_dirs):
-    """∂[ẋ, gaps]/∂p[:n_dirs] ((8 + rows, n_dirs)) at one real packed column p: complex step, exact to
-    rounding (one complex evaluation per direction)."""
+def trim_jacobian(pv, base, slots, rows, u, lam, mu, n_dirs):
+    """∂[ẋ, gaps]/∂p[:n_dirs] ((8 + rows, n_dirs)) of the packed column p = [u, λ (, μ)] of one real point:
+    complex step, exact to rounding (one complex evaluation per direction)."""
     out = np.empty((N_STATES + rows.shape[1], n_dirs))
     f = np.empty((N_STATES + rows.shape[1], 1), dtype=np.complex128)
-    Z = np.empty((p.size, 1), dtype=np.complex128)
+    Z = _packed(u, lam, mu, slots.size, np.complex128)
     v = np.empty(base.size, dtype=np.complex128)
-    for m in range(p.size):
-        Z[m, 0] = p[m]
     for k in range(n_dirs):
-        Z[k, 0] = p[k] + 1j * COMPLEX_STEP
+        x = Z[k, 0]
+        Z[k, 0] = x + 1j * COMPLEX_STEP
         _trim_column(pv, base, slots, rows, Z, 0, v, f)
         for i in range(f.shape[0]):
             out[i, k] = f[i, 0].imag / COMPLEX_STEP
-        Z[k, 0] = p[k]
+        Z[k, 0] = x
     return out

@@ -10,6 +10,8 @@ import numpy as np
 import pytest
 
 from airship_cli.maneuver import problem as mprob
+from airship_cli.maneuver.stability import _state_block
+from airship_cli.model import state_jacobian
 from airship_cli.resources import scenarios_dir
 from airship_cli.scenario import load_scenario
 
@@ -97,3 +99,13 @@ def test_non_smooth_output_rows_and_the_altitude_keep_the_numpy_residual():
     assert mprob.trim_spec(dataclasses.replace(base, parameter_kind="altitude")) is None
     assert mprob.trim_spec(base, mprob.SecondSlot("altitude")) is None
     assert mprob.trim_spec(base, mprob.SecondSlot("density")) is not None
+
+
+def test_the_altitude_modes_state_block_is_the_models_state_jacobian_bit_for_bit():
+    vehicle = _layout("level_turn.yaml").vehicle
+    rng = np.random.default_rng(3)
+    x = POINT[:8, None] * (1.0 + 0.1 * rng.normal(size=(8, 5)))
+    controls = np.array([0.3, 0.05, 0.02, 0.01, 0.0])[:, None] + 0.01 * rng.normal(size=(5, 5))
+    density = 0.075 * (1.0 + 0.1 * rng.normal(size=5))
+    assert np.array_equal(_state_block(x, controls, density, vehicle),
+                          state_jacobian(x, controls, density, vehicle)[:, :8])
