@@ -20,17 +20,21 @@ import h5py
 import numpy as np
 
 from airship_cli.continuation.kinds import BUILTIN_LABELS, Field, branch_fields, kind
-from airship_cli.maneuver.result import ContinuationResult, DesignMargin, SpecialPointRecord, TrimBranch
 from airship_cli.results.curves import read_curve, write_curve
-from airship_cli.results.cycles import read_cycle_branch, write_cycle_branch
 from airship_cli.results.h5io import (  # the shared conventions (the underscored names: for older importers)
     EXTENDED_SCHEMA_VERSION,
     READABLE_SCHEMA_VERSIONS,
     SCHEMA_VERSION,
+    Attr,
+    Column,
+    Layout,
+    Table,
     completeness,
     open_result,
     read_file,
+    read_record,
     write_file,
+    write_record,
 )
 from airship_cli.results.h5io import Corrupt as _Corrupt
 from airship_cli.results.h5io import attr_text as _attr_text
@@ -40,13 +44,23 @@ from airship_cli.results.h5io import read_named as _read_named
 from airship_cli.results.h5io import strings as _strings
 from airship_cli.results.h5io import text_list as _text_list
 from airship_cli.results.h5io import write_named as _named
+from airship_cli.results.records import ContinuationResult, DesignMargin, SpecialPointRecord, TrimBranch
 
 __all__ = ["EXTENDED_SCHEMA_VERSION", "KIND_CONTINUATION", "READABLE_SCHEMA_VERSIONS", "SCHEMA_VERSION",
            "completeness", "open_result", "read_branch", "read_continuation", "read_result", "write_branch",
-           "write_result"]
+           "write_result", "_attr_text"]   # _attr_text: simulation/loader.py
 
 KIND_CONTINUATION = "continuation"
 OPTIONAL_GROUPS = ("cycles", "curves")          # written only when the run has them (schema version 2)
+# a branch's group (besides its parameter, special points, altitude mode and design data): its trims,
+# their spectra and stability, and how the engine ended it
+BRANCH_LAYOUT = Layout(
+    tables=(Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
+            Table("outputs", "output_names", "output_units")),
+    columns=(Column("eigenvalues", complex, "1/s"), Column("n_unstable", np.int64), Column("stable", bool),
+             Column("feasible", bool)),
+    attrs=(Attr("free", tuple, ()), Attr("stop_reason"), Attr("message"), Attr("n_function_evals", int, 0),
+           Attr("n_newton_iterations", int, 0), Attr("elapsed_s", float, 0.0)))
 
 _SP_FIXED = ("kind", "name", "index", "parameter", "precision", "converged", "n_unstable_before",
              "n_unstable_after", "states", "controls", "outputs")   # every kind's columns
@@ -133,26 +147,12 @@ def write_branch(group: h5py.Group, branch: TrimBranch) -> None:
     ds = group.create_dataset("parameter", data=branch.parameter)
     ds.attrs["names"] = _strings([branch.parameter_name])
     ds.attrs["units"] = _strings([branch.parameter_unit])
-    _named(group, "states", branch.states, branch.state_names, branch.state_units)
-    _named(group, "controls", branch.controls.reshape(len(branch), -1), branch.control_names,
-           branch.control_units)
-    _named(group, "outputs", branch.outputs.reshape(len(branch), -1), branch.output_names, branch.output_units)
-    group.create_dataset("eigenvalues", data=np.asarray(branch.eigenvalues, dtype=complex))
-    group["eigenvalues"].attrs["units"] = "1/s"
-    group.create_dataset("n_unstable", data=np.asarray(branch.n_unstable, dtype=np.int64))
-    group.create_dataset("stable", data=np.asarray(branch.stable, dtype=bool))
-    group.create_dataset("feasible", data=np.asarray(branch.feasible, dtype=bool))
+    write_record(group, branch, BRANCH_LAYOUT)
     if branch.has_altitude_mode:
         _write_altitude_mode(group, branch)
     _write_design(group, branch)
     _write_special_points(group, branch)
     group.attrs["parameter_name"] = branch.parameter_name
-    group.attrs["free"] = _strings(branch.free)
-    group.attrs["stop_reason"] = branch.stop_reason
-    group.attrs["message"] = branch.message
-    group.attrs["n_function_evals"] = int(branch.n_function_evals)
-    group.attrs["n_newton_iterations"] = int(branch.n_newton_iterations)
-    group.attrs["elapsed_s"] = float(branch.elapsed_s)
 
 
 def write_result(result: ContinuationResult, path: str | Path, overwrite: bool = False) -> Path:
@@ -199,26 +199,14 @@ def read_branch(name: str, group: h5py.Group) -> TrimBranch:
     parameter, pnames, punits = _read_named(group, "parameter")
     if np.ndim(parameter) != 1:
         raise _Corrupt(f"{group.name}/parameter has shape {np.shape(parameter)}, expected one value per point")
-    states, snames, sunits = _read_named(group, "states")
-    controls, cnames, cunits = _read_named(group, "controls")
-    outputs, onames, ounits = _read_named(group, "outputs")
-    rest = {key: _dataset(group, key)[()] for key in ("eigenvalues", "n_unstable", "stable", "feasible")}
-    _check_rows(group, len(parameter), {"states": states, "controls": controls, "outputs": outputs, **rest})
-    if np.ndim(rest["eigenvalues"]) != 2 or np.shape(rest["eigenvalues"])[1] != len(snames):
-        raise _Corrupt(f"{group.name}/eigenvalues has shape {np.shape(rest['eigenvalues'])}, expected "
-                       f"({len(parameter)}, {len(snames)})")
+    fields = read_record(group, BRANCH_LAYOUT, rows=len(parameter))
+    eigenvalues, n = fields["eigenvalues"], len(fields["state_names"])
+    if np.ndim(eigenvalues) != 2 or np.shape(eigenvalues)[1] != n:
+        raise _Corrupt(f"{group.name}/eigenvalues has shape {np.shape(eigenvalues)}, expected "
+                       f"({len(parameter)}, {n})")
     return TrimBranch(
-        name=name, parameter_name=pnames[0], parameter_unit=punits[0], parameter=parameter,
-        state_names=snames, state_units=sunits, states=states,
-        control_names=cnames, control_units=cunits, controls=controls,
-        output_names=onames, output_units=ounits, outputs=outputs,
-        eigenvalues=rest["eigenvalues"], n_unstable=rest["n_unstable"],
-        stable=rest["stable"], feasible=rest["feasible"],
-        special_points=_read_special_points(group), free=_text_list(group.attrs.get("free", [])),
-        stop_reason=_attr_text(group, "stop_reason"), message=_attr_text(group, "message"),
-        n_function_evals=int(group.attrs.get("n_function_evals", 0)),
-        n_newton_iterations=int(group.attrs.get("n_newton_iterations", 0)),
-        elapsed_s=float(group.attrs.get("elapsed_s", 0.0)), **_read_altitude_mode(group, len(parameter)),
+        name=name, parameter_name=pnames[0], parameter_unit=punits[0], parameter=parameter, **fields,
+        special_points=_read_special_points(group), **_read_altitude_mode(group, len(parameter)),
         **_read_design(group, len(parameter)),
     )
 
@@ -231,6 +219,24 @@ def read_continuation(path: str | Path) -> ContinuationResult:
 
 
 read_result = read_continuation        # the name of older callers (results.read_result dispatches by kind)
-# the groups of a continuation file with the writer and the reader of one member of each
-WRITERS = {"branches": write_branch, "cycles": write_cycle_branch, "curves": write_curve}
-READERS = {"branches": read_branch, "cycles": read_cycle_branch, "curves": read_curve}
+
+
+def _write_cycles(group: h5py.Group, record) -> None:
+    """``/cycles/<name>`` (:mod:`airship_cli.results.cycles`)."""
+    from airship_cli.results.cycles import write_cycle_branch  # the engine's cycles: ~0.7 s to import (note)
+
+    write_cycle_branch(group, record)
+
+
+def _read_cycles(name: str, group: h5py.Group):
+    """``/cycles/<name>`` read back (:mod:`airship_cli.results.cycles`)."""
+    from airship_cli.results.cycles import read_cycle_branch  # the engine's cycles: ~0.7 s to import (note)
+
+    return read_cycle_branch(name, group)
+
+
+# the groups of a continuation file with the writer and the reader of one member of each. Note: the cycles'
+# module imports the engine's periodic orbits (collocation, scipy.interpolate: ~0.7 s), which a file without
+# /cycles never needs: it is imported when a file has them (tests/results/test_registry.py checks it)
+WRITERS = {"branches": write_branch, "cycles": _write_cycles, "curves": write_curve}
+READERS = {"branches": read_branch, "cycles": _read_cycles, "curves": read_curve}

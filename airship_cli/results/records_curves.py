@@ -6,10 +6,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from airship_cli.continuation.periodic import CycleBranch
+if TYPE_CHECKING:   # the engine's cycles (collocation + scipy.interpolate: ~0.7 s to import) only for the type
+    from airship_cli.continuation.periodic import CycleBranch
 
 # -- curves in two parameters ------------------------------------------------------------------
 
