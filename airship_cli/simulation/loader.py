@@ -17,6 +17,7 @@ from airship_cli.maneuver.analysis import _CRITERIA
 from airship_cli.model.atmosphere import density_from_altitude
 from airship_cli.scenario.names import airship_names
 from airship_cli.simulation import schema
+from airship_cli.simulation.scenario_cache import cached_scenario
 from airship_cli.simulation.spec import (
     BranchSource,
     CyclePick,
@@ -186,8 +187,6 @@ class _Builder:
     def _parameter_of(self, path: KeyPath, source: BranchSource) -> tuple[str, str]:
         """(name, dimension) of the branch parameter, reading the scenario or the file."""
         if source.kind == "scenario":
-            from airship_cli.simulation.trims import cached_scenario  # the continuation stack: only for a scenario
-
             try:
                 scenario = cached_scenario(source.path)
             except InputError as exc:

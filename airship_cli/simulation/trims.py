@@ -8,7 +8,6 @@ of the vehicle the trim belongs to.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from pathlib import Path
 
 import numpy as np
 
@@ -22,9 +21,9 @@ from airship_cli.maneuver.result import NO_MARGIN
 from airship_cli.maneuver.trims import branch_unknowns, correct_trim, trim_at, trim_at_point, trim_at_special
 from airship_cli.model.names import CONTROL_NAMES, N_STATES
 from airship_cli.results import read_result
-from airship_cli.scenario import load_scenario, scenario_from_text
+from airship_cli.scenario import scenario_from_text
+from airship_cli.simulation.scenario_cache import cached_scenario
 from airship_cli.simulation.spec import BranchSource, Pick, ScheduleRef, TrimRef, Where
-from airship_cli.yamlio import read_input_text
 
 _CACHE: dict[tuple, object] = {}
 
@@ -84,32 +83,6 @@ def source_of(ref: BranchSource, where: Where) -> _Source:
     """The source's problem and branch (runs the continuation of a scenario once per process)."""
     scenario, branch = _scenario_and_branch(ref, where)
     return _Source(build_problem(scenario), branch)
-
-
-def _input_texts(scenario) -> tuple[bytes | None, ...]:
-    out = []
-    for path in getattr(scenario.system, "input_files", ()):
-        try:
-            out.append(Path(path).read_bytes())
-        except OSError:
-            out.append(None)
-    return tuple(out)
-
-
-def cached_scenario(path):
-    """``load_scenario`` once per file text in this process (building a vehicle is not free); an
-    entry is reused only while the files the scenario was built from (its vehicle file) are unchanged."""
-    try:
-        text = read_input_text(path)      # bounded, and never blocks on a pipe
-    except InputError:
-        return load_scenario(path)        # raises the loader's own error
-    key = ("file", str(path), text)
-    hit = _CACHE.get(key)
-    if hit is not None and _input_texts(hit[0]) == hit[1]:
-        return hit[0]
-    scenario = load_scenario(path)
-    _CACHE[key] = (scenario, _input_texts(scenario))
-    return scenario
 
 
 def _scenario_and_branch(ref: BranchSource, where: Where):
