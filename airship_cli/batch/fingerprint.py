@@ -13,8 +13,6 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-import h5py
-
 from airship_cli import __version__
 from airship_cli.scenario import load_scenario
 from airship_cli.simulation.spec import BranchSource
@@ -74,6 +72,8 @@ def simulation_inputs(sim) -> list[bytes]:
 def stored_fingerprint(path: Path) -> str | None:
     """The fingerprint a batch stored in a result file (None when absent or unreadable)."""
     try:
+        import h5py  # only where a result file is read: planning a sweep of scenario files loads no HDF5
+
         with h5py.File(path, "r") as f:
             value = f.attrs.get(ATTRIBUTE)
     except (OSError, ValueError):
@@ -85,5 +85,7 @@ def stored_fingerprint(path: Path) -> str | None:
 
 def store_fingerprint(path: Path, value: str) -> None:
     """Write the fingerprint into a result file (the batch's temporary copy, before its rename)."""
+    import h5py
+
     with h5py.File(path, "r+") as f:
         f.attrs[ATTRIBUTE] = value

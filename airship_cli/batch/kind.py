@@ -6,6 +6,7 @@ own module (:mod:`airship_cli.batch.simulation_kind`), so that neither imports t
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,3 +25,17 @@ class Kind:
     read: Callable[[Path], Any]                    # file -> result (raises when incomplete or foreign)
     digest: Callable[[Any], Any]                   # result -> what the batch summary keeps of it
     inputs: Callable[[Any], list[bytes]] = lambda scenario: []   # the files a run reads besides its text
+
+
+def deferred(module: str, name: str) -> Callable[..., Any]:
+    """``module.name``, imported at its first call.
+
+    A kind's ``run``, ``write`` and ``read`` load the solver, the flight integrator and HDF5; planning
+    and validating a batch (``airship validate`` of a sweep) need only ``detect`` and ``validate``, so
+    those three are bound here and imported on the worker that runs a task.
+    """
+    def call(*args, **kwargs):
+        return getattr(importlib.import_module(module), name)(*args, **kwargs)
+
+    call.__qualname__ = call.__name__ = f"{module}.{name}"
+    return call

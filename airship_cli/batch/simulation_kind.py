@@ -6,9 +6,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from airship_cli.batch.fingerprint import simulation_inputs
-from airship_cli.batch.kind import Kind
-from airship_cli.results.hdf5_sim import read_simulation, write_simulation
-from airship_cli.simulation import run_simulation, simulation_from_text
+from airship_cli.batch.kind import Kind, deferred
+from airship_cli.simulation import simulation_from_text
+
+_run_simulation = deferred("airship_cli.simulation.run", "run_simulation")
+_write_simulation = deferred("airship_cli.results.hdf5_sim", "write_simulation")
+_read_simulation = deferred("airship_cli.results.hdf5_sim", "read_simulation")
 
 
 @dataclass(frozen=True)
@@ -46,9 +49,9 @@ def simulation_digest(result) -> SimulationDigest:
 def simulation_kind() -> Kind:
     """The simulation kind (its engine and HDF5 writer are imported when a batch needs them)."""
     def write(result, path: Path):
-        return write_simulation(result, path, overwrite=True)
+        return _write_simulation(result, path, overwrite=True)
 
     return Kind(name="simulation", detect=lambda data: data.get("kind") == "simulation",
                 validate=lambda text, source, base: simulation_from_text(text, source, base),
-                run=run_simulation, write=write, read=read_simulation, digest=simulation_digest,
+                run=_run_simulation, write=write, read=_read_simulation, digest=simulation_digest,
                 inputs=simulation_inputs)

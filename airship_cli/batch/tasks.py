@@ -17,16 +17,14 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from airship_cli.batch.digest import digest
 from airship_cli.batch.fingerprint import continuation_inputs
-from airship_cli.batch.kind import Kind
+from airship_cli.batch.kind import Kind, deferred
 from airship_cli.batch.simulation_kind import simulation_kind
 from airship_cli.errors import AirshipError, InputError, exception_where
-from airship_cli.maneuver import run_continuation
-from airship_cli.results import read_result, write_result
 from airship_cli.scenario import scenario_from_text
 
 OK, FAILED, CACHED, NOT_RUN = "ok", "failed", "cached", "not run"
+_write_result = deferred("airship_cli.results", "write_result")
 
 
 @dataclass(frozen=True)
@@ -65,10 +63,10 @@ def _continuation_kind() -> Kind:
         name="continuation",
         detect=lambda data: "continuation" in data,
         validate=lambda text, source, base: scenario_from_text(text, source, base),
-        run=run_continuation,
-        write=lambda result, path: write_result(result, path, overwrite=True),
-        read=read_result,
-        digest=digest,
+        run=deferred("airship_cli.maneuver.run", "run_continuation"),
+        write=lambda result, path: _write_result(result, path, overwrite=True),
+        read=deferred("airship_cli.results", "read_result"),
+        digest=deferred("airship_cli.batch.digest", "digest"),
         inputs=continuation_inputs,
     )
 

@@ -68,8 +68,6 @@ def test_a_run_imports_no_plotting_or_dask(command, name, tmp_path):
     assert not set(probe["loaded"]) & {"dask", "distributed", "matplotlib"}
 
 
-@pytest.mark.xfail(strict=True, reason="issue 14 to-do: a sweep's plan imports every batch kind's runner "
-                   "(batch/simulation_kind.py: results.hdf5_sim and simulation.run at module top)")
 def test_validate_of_a_sweep_imports_no_optimizer_hdf5_dask_or_plotting():
     probe = _loaded_after("validate", str(scenarios_dir() / "sweeps" / "beta_envelope.yaml"))
     assert probe["code"] == 0
