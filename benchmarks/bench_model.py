@@ -40,6 +40,31 @@ def main() -> None:
         print(f"{name:30s} {a:12.1f} {b:10.1f} {b / a:8.1f}x")
     print("compiled: model.state_derivative / state_jacobian (numba, in-kernel complex step, wrapper included);"
           " numpy: the same equations run as numpy (state_derivative_reference, state_jacobian_reference)")
+    trim_rows()
+
+
+def trim_rows() -> None:
+    """The level turn's constrained residual F(u, λ) and its (11, 12) Jacobian: the compiled trim equations
+    (one call) against the previous numpy assembly around the compiled model, in the same run."""
+    from airship_cli.maneuver import problem as mprob
+    from airship_cli.resources import scenarios_dir
+    from airship_cli.scenario import load_scenario
+
+    mp = mprob.build_problem(load_scenario(scenarios_dir() / "level_turn.yaml"))
+    layout, problem = mp.layout, mp.problem
+    old = mprob._numpy_residual(layout)
+    old_jacobian = mprob.complex_step_jacobian(old)
+    u = np.array([14.6, -0.01, -0.436, 0.0, 0.0, 0.02, 0.0, -0.01, 0.2, 0.1, 0.01])
+    lam = 0.3
+    rows = [("F(u, lambda), one point", lambda: problem.residual(u, lam), lambda: old(u, lam), 5000),
+            ("[F_u | F_lambda] 11x12, complex step", lambda: problem.jacobian(u, lam),
+             lambda: old_jacobian(u, lam), 2000)]
+    print(f"{'level_turn constrained problem':36s} {'compiled us':>12s} {'numpy asm us':>12s} {'speed-up':>9s}")
+    for name, compiled, numpy_path, number in rows:
+        a, b = _best_us(compiled, number), _best_us(numpy_path, number)
+        print(f"{name:36s} {a:12.1f} {b:12.1f} {b / a:8.1f}x")
+    print("compiled: model.equations.trim_point / trim_jacobian (maneuver.problem's residual and Jacobian);"
+          " numpy asm: the rows assembled with numpy around the compiled model (maneuver.problem._numpy_residual)")
 
 
 if __name__ == "__main__":
