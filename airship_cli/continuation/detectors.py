@@ -125,6 +125,10 @@ class Event(Detector):
     def test(self, X, J, t) -> float:
         return float(self.function(X[:-1], X[-1])) - self.value
 
+    def evaluate(self, rec, loc) -> float:   # test(rec.X, rec.J, rec.t) without the extra call
+        X = rec.X
+        return float(self.function(X[:-1], X[-1])) - self.value
+
 
 @dataclass(frozen=True, eq=False)
 class Fold(Detector):
@@ -136,6 +140,14 @@ class Fold(Detector):
     def test(self, X, J, t) -> float:
         return float(t[-1])
 
+    def evaluate(self, rec, loc) -> float:   # (at every point: no extra call)
+        return float(rec.t[-1])
+
+    def candidates(self, a, b, va, vb, loc) -> list[Candidate]:
+        if (va < 0.0) != (vb < 0.0):
+            return [Candidate(self, self.name, self.test, va, vb)]
+        return []
+
 
 @dataclass(frozen=True, eq=False)
 class BranchPoint(Detector):
@@ -146,7 +158,10 @@ class BranchPoint(Detector):
     name: str = "BP"
 
     def evaluate(self, rec, loc) -> int:
-        return loc.det_sign(rec)
+        if rec.det_sign is None:   # as loc.det_sign(rec), inline: it runs at every point
+            f = rec.factors
+            rec.det_sign = 0 if f is None else tf.lu_det_sign(f[0], f[1], loc.arange)
+        return rec.det_sign
 
     def changed(self, va, vb) -> bool:
         return va != vb

@@ -109,7 +109,7 @@ class Locator:
 
     def evaluate(self, rec: PointRecord) -> PointRecord:
         """``rec`` with the test functions of the run's detectors set (``rec.values``)."""
-        rec.values = tuple(d.evaluate(rec, self) for d in self.detectors)
+        rec.values = [d.evaluate(rec, self) for d in self.detectors]
         return rec
 
     def det_sign(self, rec: PointRecord) -> int:
