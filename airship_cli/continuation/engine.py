@@ -17,7 +17,7 @@ import numpy as np
 
 from ..errors import ConvergenceError
 from .block import block_size_after, block_step
-from .detectors import Candidate
+from .detectors import BRANCH_POINT, Candidate
 from .locate import Located, Locator, PointRecord
 from .newton import (
     arclength_corrector,
@@ -377,7 +377,7 @@ def switch_branch(problem: Problem, branch: Branch, point: SpecialPoint,
     ``initial_step`` away from the branch point.
     """
     del branch  # the special point carries everything needed
-    if point.kind != "BP" or point.tangent is None:
+    if point.kind != BRANCH_POINT.kind or point.tangent is None:
         raise ValueError(f"switch_branch needs a located BP special point, got kind {point.kind!r}")
     st = settings or ContinuationSettings()
     ev = _evaluator(problem, st)
