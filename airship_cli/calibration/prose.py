@@ -12,6 +12,7 @@ import re
 
 import numpy as np
 
+from airship_cli import model
 from airship_cli.calibration.alternative import (
     alternative_comparison,
     findings_gained,
@@ -69,11 +70,10 @@ def vehicle_values(vehicle) -> dict[str, float]:
 
 def _c_n_beta(vehicle, speed=14.6671, alpha_deg=-0.481, step=1e-5) -> float:
     """∂C_n/∂β [1/rad] of the model at the paper's cruise state (Eq. 40), by a central difference."""
-    from airship_cli import model
 
     def c_n(beta):
         x = np.array([speed, alpha_deg * DEG, beta, 0.0, 0.0, 0.0, 0.0, alpha_deg * DEG])
-        out = model.outputs(x[:, None], np.zeros((5, 1)), 0.075, vehicle)
+        out = model.outputs(x[:, None], np.zeros((model.N_CONTROLS, 1)), 0.075, vehicle)
         return float(np.asarray(out)[model.OUTPUT_NAMES.index("C_n"), 0])
 
     return (c_n(step) - c_n(-step)) / (2 * step)
