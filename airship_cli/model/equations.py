@@ -28,8 +28,8 @@ from dataclasses import fields
 from functools import lru_cache
 
 import numpy as np
-from numba import njit
-from numba.extending import register_jitable
+from numba import njit, types
+from numba.extending import overload, register_jitable
 
 from airship_cli.model.names import N_CONTROLS, N_INPUTS, N_STATES  # noqa: F401 (eq.N_CONTROLS: the table's)
 from airship_cli.model.params import AERO_DERIVATIVES, Params
@@ -75,6 +75,51 @@ def pack(P: Params) -> np.ndarray:
     return out
 
 
+# --- sin and cos, cheaper under the complex step ---------------------------------------------------
+#
+# Compiled, a complex argument x + iy whose imaginary part is of complex-step size (|y| < 1e-9, where
+# cosh y = 1 and sinh y = y in double precision) takes sin x + i·y cos x and cos x − i·y sin x: the bits of
+# numba's complex sin and cos (sin x cosh y + i cos x sinh y), without the sinh and cosh (about a quarter
+# of a complex-step Jacobian). Real arguments, and plain Python/numpy (the reference path), are np.sin and
+# np.cos as they are.
+
+_TINY_IMAG = 1e-9
+
+
+def sine(x):
+    """np.sin (see above)."""
+    return np.sin(x)
+
+
+def cosine(x):
+    """np.cos (see above)."""
+    return np.cos(x)
+
+
+@overload(sine)
+def _sine(x):
+    if isinstance(x, types.Complex):
+        def impl(x):
+            y = x.imag
+            if abs(y) < _TINY_IMAG:
+                return complex(np.sin(x.real), np.cos(x.real) * y)
+            return np.sin(x)
+        return impl
+    return lambda x: np.sin(x)
+
+
+@overload(cosine)
+def _cosine(x):
+    if isinstance(x, types.Complex):
+        def impl(x):
+            y = x.imag
+            if abs(y) < _TINY_IMAG:
+                return complex(np.cos(x.real), -(np.sin(x.real) * y))
+            return np.cos(x)
+        return impl
+    return lambda x: np.cos(x)
+
+
 # --- aerodynamics (paper Eqs. 10-16) -------------------------------------------------------------
 
 
@@ -108,12 +153,12 @@ def jones_delaurier(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
     surface terms τ/cos Γ, τ/sin Γ follow from Eqs. 1-3), the fin angles
     α_f = α + q l_f/V and β_f = β − r l_f/V (local flow at the fin's aerodynamic centre).
     """
-    sa, ca = np.sin(alpha), np.cos(alpha)
-    sb, cb = np.sin(beta), np.cos(beta)
+    sa, ca = sine(alpha), cosine(alpha)
+    sb, cb = sine(beta), cosine(beta)
     inv_v = 1.0 / V
     s2a, s2b = 2.0 * sa * ca, 2.0 * sb * cb
-    munk_a = s2a * np.cos(0.5 * alpha)
-    munk_b = s2b * np.cos(0.5 * beta)
+    munk_a = s2a * cosine(0.5 * alpha)
+    munk_b = s2b * cosine(0.5 * beta)
     cross_a = sa * cabs(sa)
     cross_b = sb * cabs(sb)
     alpha_f = alpha + q * pv[LF] * inv_v
@@ -125,12 +170,12 @@ def jones_delaurier(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
         fin_z, fin_y, fin_roll = per_fin(pv, alpha_f, beta_f, p, inv_v, elevator, aileron, rudder)
         roll_damping = pv[HULL_LP]
     else:
-        fin_z = pv[FF] * (0.5 * np.sin(2.0 * alpha_f) + pv[TAU_E] * elevator)
-        fin_y = pv[FFY] * (0.5 * np.sin(2.0 * beta_f) - pv[TAU_R] * rudder)
+        fin_z = pv[FF] * (0.5 * sine(2.0 * alpha_f) + pv[TAU_E] * elevator)
+        fin_y = pv[FFY] * (0.5 * sine(2.0 * beta_f) - pv[TAU_R] * rudder)
         fin_roll = pv[AIL] * aileron
         roll_damping = pv[HULL_LP] - pv[FIN_LP]
     cacb = ca * cb
-    x_force = -pv[CD0S] * cacb * cacb - pv[CX2S] * (s2a * np.sin(0.5 * alpha) + s2b * np.sin(0.5 * beta))
+    x_force = -pv[CD0S] * cacb * cacb - pv[CX2S] * (s2a * sine(0.5 * alpha) + s2b * sine(0.5 * beta))
     up_force = pv[HF] * munk_a + pv[CF] * cross_a + fin_z
     y_force = -(pv[HF] * munk_b + pv[CF] * cross_b + fin_y)
     m_pitch = pv[HM] * munk_a + pv[CM] * cross_a - pv[LF] * fin_z + pv[HULL_MQ] * q * inv_v
@@ -159,10 +204,10 @@ def per_fin(pv, alpha_f, beta_f, p, inv_v, elevator, aileron, rudder):
     yaw = sg * beta_f - (pv[TAU_R] * sg) * rudder
     tau_a = pv[AIL] / (4.0 * K * rf) if K * rf != 0.0 else 0.0
     common = tau_a * aileron - rf * p * inv_v
-    h1 = 0.5 * np.sin(2.0 * (pitch + yaw + common))        # fin signs (s_e, s_r) = (+, +)
-    h2 = 0.5 * np.sin(2.0 * (pitch - yaw + common))        # (+, −)
-    h3 = 0.5 * np.sin(2.0 * (-pitch + yaw + common))       # (−, +)
-    h4 = 0.5 * np.sin(2.0 * (-pitch - yaw + common))       # (−, −)
+    h1 = 0.5 * sine(2.0 * (pitch + yaw + common))        # fin signs (s_e, s_r) = (+, +)
+    h2 = 0.5 * sine(2.0 * (pitch - yaw + common))        # (+, −)
+    h3 = 0.5 * sine(2.0 * (-pitch + yaw + common))       # (−, +)
+    h4 = 0.5 * sine(2.0 * (-pitch - yaw + common))       # (−, −)
     return K * cg * (h1 + h2 - h3 - h4), K * sg * (h1 - h2 + h3 - h4), K * rf * (h1 + h2 + h3 + h4)
 
 
@@ -182,7 +227,7 @@ def fin_normal_force(pv, a):
     force after Hoerner, *Fluid-Dynamic Drag*, 1965, and Viterna & Corrigan's post-stall model)."""
     m, a_s = pv[STALL_M], pv[STALL]
     attached = logistic(m * (a_s - a)) * logistic(m * (a_s + a))
-    return attached * (0.5 * np.sin(2.0 * a)) + (1.0 - attached) * (pv[POST_STALL] * np.sin(a))
+    return attached * (0.5 * sine(2.0 * a)) + (1.0 - attached) * (pv[POST_STALL] * sine(a))
 
 
 @register_jitable
@@ -227,12 +272,12 @@ def derivative_table(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
 def gusted_coefficients(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder, ug, vg, wg):
     """Coefficients (state's α, β, q̄) of the forces that the air-relative flow ``body velocity − gust``
     makes, and the relative airspeed (real states only)."""
-    sa, ca, sb, cb = np.sin(alpha), np.cos(alpha), np.sin(beta), np.cos(beta)
+    sa, ca, sb, cb = sine(alpha), cosine(alpha), sine(beta), cosine(beta)
     ur, vr, wr = V * ca * cb - ug, V * sb - vg, V * sa * cb - wg
     vrel = np.sqrt(ur * ur + vr * vr + wr * wr)
     a_r, b_r = np.arctan2(wr, ur), np.arcsin(vr / vrel)
     c_d, c_y, c_l, c_roll, c_pitch, c_yaw = coefficients(pv, vrel, a_r, b_r, p, q, r, elevator, aileron, rudder)
-    sr, cr = np.sin(a_r), np.cos(a_r)
+    sr, cr = sine(a_r), cosine(a_r)
     cx, cz = -c_d * cr + c_l * sr, -c_d * sr - c_l * cr     # body-axis force coefficients
     k = (vrel / V) ** 2
     return (-(cx * ca + cz * sa) * k, c_y * k, (cx * sa - cz * ca) * k, c_roll * k, c_pitch * k,
@@ -253,8 +298,8 @@ def thrust(pv, throttle, airspeed):
 @register_jitable
 def wind_angles(alpha, beta, phi, theta):
     """(sin γ, cos γ sin μ, cos γ cos μ) from body attitude and flow angles (zero wind)."""
-    sa, ca, sb, cb = np.sin(alpha), np.cos(alpha), np.sin(beta), np.cos(beta)
-    sp, cp, st, ct = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
+    sa, ca, sb, cb = sine(alpha), cosine(alpha), sine(beta), cosine(beta)
+    sp, cp, st, ct = sine(phi), cosine(phi), sine(theta), cosine(theta)
     sin_gamma = ca * cb * st - (sb * sp + sa * cb * cp) * ct
     cg_smu = st * ca * sb + sp * ct * cb - sa * sb * cp * ct
     cg_cmu = st * sa + ca * cp * ct
@@ -282,9 +327,9 @@ def motion(pv, coeffs, T, V, alpha, beta, p, q, r, phi, theta, tilt, density):
     """Eqs. 7-8 and 17-22 given the aerodynamic coefficients and the thrust T. The paper's b_z is the
     CB's height above the CG, so that −B·b_z·sin θ and −B·b_z·sin φ cos θ restore (a pendulum)."""
     c_drag, c_side, c_lift, c_roll, c_pitch, c_yaw = coeffs
-    sa, ca, sb, cb = np.sin(alpha), np.cos(alpha), np.sin(beta), np.cos(beta)
-    sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
-    sz, cz = np.sin(tilt), np.cos(tilt)
+    sa, ca, sb, cb = sine(alpha), cosine(alpha), sine(beta), cosine(beta)
+    sphi, cphi, sth, cth = sine(phi), cosine(phi), sine(theta), cosine(theta)
+    sz, cz = sine(tilt), cosine(tilt)
     qS = 0.5 * density * V * V * pv[S]
     pend = pv[BUOYANCY] * pv[ARM]
     jx, jy, jz, jxz = pv[JX], pv[JY], pv[JZ], pv[JXZ]
@@ -308,15 +353,15 @@ def motion(pv, coeffs, T, V, alpha, beta, p, q, r, phi, theta, tilt, density):
 @register_jitable
 def turn_rate(q, r, phi, theta):
     """ψ̇ of Eq. 9."""
-    return (q * np.sin(phi) + r * np.cos(phi)) / np.cos(theta)
+    return (q * sine(phi) + r * cosine(phi)) / cosine(theta)
 
 
 @register_jitable
 def kinematics(V, alpha, beta, q, r, phi, theta, psi):
     """(ψ̇, ẋ_E, ẏ_E, ż_E) of the 12-state model: Eq. 9 and Eqs. 4-6 (earth axes, z down, still air)."""
-    sa, ca, sb, cb = np.sin(alpha), np.cos(alpha), np.sin(beta), np.cos(beta)
-    sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
-    spsi, cpsi = np.sin(psi), np.cos(psi)
+    sa, ca, sb, cb = sine(alpha), cosine(alpha), sine(beta), cosine(beta)
+    sphi, cphi, sth, cth = sine(phi), cosine(phi), sine(theta), cosine(theta)
+    spsi, cpsi = sine(psi), cosine(psi)
     u, v, w = V * ca * cb, V * sb, V * sa * cb          # body-axis velocity
     psi_dot = turn_rate(q, r, phi, theta)
     x_dot = u * cpsi * cth + v * (cpsi * sth * sphi - spsi * cphi) + w * (cpsi * sth * cphi + spsi * sphi)
@@ -328,7 +373,7 @@ def kinematics(V, alpha, beta, q, r, phi, theta, psi):
 @register_jitable
 def earth_to_body(n, e, d, phi, theta, psi):
     """Body components of an earth-axis (north, east, down) vector."""
-    sp, cp, st, ct, ss, cs = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta), np.sin(psi), np.cos(psi)
+    sp, cp, st, ct, ss, cs = sine(phi), cosine(phi), sine(theta), cosine(theta), sine(psi), cosine(psi)
     return (ct * cs * n + ct * ss * e - st * d,
             (sp * st * cs - cp * ss) * n + (sp * st * ss + cp * cs) * e + sp * ct * d,
             (cp * st * cs + sp * ss) * n + (cp * st * ss - sp * cs) * e + cp * ct * d)
@@ -437,11 +482,11 @@ def constraint_gap(pv, kind, state, v, target):
         return turn_rate(v[4], v[5], v[6], v[7]) - target
     sin_gamma, cg_smu, cg_cmu = wind_angles(v[1], v[2], v[6], v[7])
     if kind == ROW_GAMMA:
-        return sin_gamma - (np.sin(target.real) if target.imag == 0.0 else np.sin(target))
+        return sin_gamma - (sine(target.real) if target.imag == 0.0 else sine(target))
     if kind == ROW_MU:
         if target.imag == 0.0:   # a real target (as the numpy gaps take it): real cos and sin
-            return cg_smu * np.cos(target.real) - cg_cmu * np.sin(target.real)
-        return cg_smu * np.cos(target) - cg_cmu * np.sin(target)
+            return cg_smu * cosine(target.real) - cg_cmu * sine(target.real)
+        return cg_smu * cosine(target) - cg_cmu * sine(target)
     return v[0] * np.sqrt(cg_smu * cg_smu + cg_cmu * cg_cmu) - target * turn_rate(v[4], v[5], v[6], v[7])
 
 
