@@ -18,10 +18,6 @@ import h5py
 import numpy as np
 
 from airship_cli.results.h5io import (
-    Attr,
-    Column,
-    Layout,
-    Table,
     dataset,
     read_named,
     read_record,
@@ -30,7 +26,7 @@ from airship_cli.results.h5io import (
     write_record,
     write_strings,
 )
-from airship_cli.results.records_curves import CurvePoint, ManeuverCurve
+from airship_cli.results.records_curves import CURVE_LAYOUT, CurvePoint, ManeuverCurve
 
 COEFFICIENTS = ("c", "a", "b", "l2", "omega", "omega1", "omega2")
 COEFFICIENT_UNITS = {"c": "1", "a": "1", "b": "1", "l2": "1", "omega": "rad/s", "omega1": "rad/s",
@@ -43,14 +39,6 @@ def write_curves(group: h5py.Group, curves: dict[str, ManeuverCurve]) -> None:
         write_curve(group.create_group(name), curve)
 
 
-# a curve's group (besides its special points and start): its points, their stability and where it ends
-CURVE_LAYOUT = Layout(
-    tables=(Table("parameters", "parameter_names", "parameter_units"),
-            Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
-            Table("outputs", "output_names", "output_units")),
-    columns=(Column("eigenvalues", complex), Column("omega", float, "rad/s"), Column("neutral_saddle", bool),
-             Column("special_mask", bool)),
-    attrs=(Attr("kind"), Attr("source"), Attr("stop_reason"), Attr("message")))
 
 
 def write_curve(group: h5py.Group, curve: ManeuverCurve) -> None:

@@ -8,8 +8,9 @@
   and :func:`attr_text`);
 - **named columns**: a float table with one ``names`` and one ``units`` entry per column
   (:func:`write_named`, :func:`read_named`); a single column with a ``units`` attribute (:func:`write_column`);
-- **a record's group**: a :class:`Layout` (its tables of named columns, its single datasets, its
-  attributes) that :func:`write_record` writes and :func:`read_record` reads back;
+- **a record's group**: its :class:`~airship_cli.results.layout.Layout` (tables of named columns, single
+  datasets, attributes; declared beside the record type) that :func:`write_record` writes and
+  :func:`read_record` reads back;
 - **the generic file writer** :func:`write_file`: header, then ``/<group>/<name>`` per member record
   (optional groups only when they have members), all inside one atomic write
   (:mod:`airship_cli.results.atomic`); the generic reader :func:`read_file`;
@@ -21,7 +22,6 @@ from __future__ import annotations
 
 import contextlib
 from collections.abc import Callable, Iterable, Iterator, Mapping
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -30,6 +30,7 @@ import numpy as np
 
 from airship_cli.errors import ResultFileError
 from airship_cli.results.atomic import atomic_path
+from airship_cli.results.layout import Layout
 from airship_cli.results.records import RunHeader
 
 SCHEMA_VERSION = 1              # the base layout: files without /curves and /cycles (older readers read them)
@@ -110,45 +111,6 @@ def check_rows(group: h5py.Group, rows: int, columns: Mapping[str, np.ndarray]) 
 # -- a record's group: its layout ----------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class Table:
-    """A table of named columns: the record's field ``key`` (rows × columns) with the fields ``names``
-    and ``units`` (one entry per column) as the dataset's ``names`` and ``units`` attributes."""
-
-    key: str
-    names: str
-    units: str
-
-
-@dataclass(frozen=True)
-class Column:
-    """The record's field ``key`` as a dataset of ``dtype`` (a ``units`` attribute when ``unit`` is given)."""
-
-    key: str
-    dtype: Any = float
-    unit: str | None = None
-
-
-@dataclass(frozen=True)
-class Attr:
-    """The record's field ``key`` as a group attribute of type ``kind`` (``tuple``: strings); ``default``
-    when a file has none (files written before it)."""
-
-    key: str
-    kind: type = str
-    default: Any = ""
-
-
-@dataclass(frozen=True)
-class Layout:
-    """How a record type is stored in its group: what :func:`write_record` writes and :func:`read_record`
-    reads back. A dataset of a new field is one more row here."""
-
-    tables: tuple[Table, ...] = ()
-    columns: tuple[Column, ...] = ()
-    attrs: tuple[Attr, ...] = ()
-
-
 def write_record(group: h5py.Group, record, layout: Layout) -> None:
     """The generic writer: ``record``'s fields into ``group`` as ``layout`` says."""
     rows = len(record)
@@ -157,7 +119,9 @@ def write_record(group: h5py.Group, record, layout: Layout) -> None:
         data = np.asarray(getattr(record, t.key), dtype=float).reshape(rows, len(names))
         write_named(group, t.key, data, names, getattr(record, t.units))
     for c in layout.columns:
-        write_column(group, c.key, getattr(record, c.key), c.unit, c.dtype)
+        value = getattr(record, c.key)
+        if not (c.optional and value is None):
+            write_column(group, c.key, value, c.unit, c.dtype)
     for a in layout.attrs:
         value = getattr(record, a.key)
         group.attrs[a.key] = strings(value) if a.kind is tuple else a.kind(value)
@@ -170,13 +134,15 @@ def read_record(group: h5py.Group, layout: Layout, rows: int | None = None) -> d
     for t in layout.tables:
         fields[t.key], fields[t.names], fields[t.units] = read_named(group, t.key)
     for c in layout.columns:
+        if c.optional and c.key not in group:
+            continue
         data = dataset(group, c.key)[()]
         fields[c.key] = data.astype(bool) if c.dtype is bool else data
     if rows is None and layout.tables:
         rows = np.shape(fields[layout.tables[0].key])[0]
     if rows is not None:
         check_rows(group, rows, {key: fields[key] for key in (*(t.key for t in layout.tables),
-                                                              *(c.key for c in layout.columns))})
+                                                              *(c.key for c in layout.columns)) if key in fields})
     for a in layout.attrs:
         if a.kind is tuple:
             fields[a.key] = text_list(group.attrs.get(a.key, a.default))

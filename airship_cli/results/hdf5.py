@@ -25,10 +25,6 @@ from airship_cli.results.h5io import (  # the shared conventions (the underscore
     EXTENDED_SCHEMA_VERSION,
     READABLE_SCHEMA_VERSIONS,
     SCHEMA_VERSION,
-    Attr,
-    Column,
-    Layout,
-    Table,
     completeness,
     open_result,
     read_file,
@@ -44,7 +40,13 @@ from airship_cli.results.h5io import read_named as _read_named
 from airship_cli.results.h5io import strings as _strings
 from airship_cli.results.h5io import text_list as _text_list
 from airship_cli.results.h5io import write_named as _named
-from airship_cli.results.records import ContinuationResult, DesignMargin, SpecialPointRecord, TrimBranch
+from airship_cli.results.records import (
+    BRANCH_LAYOUT,
+    ContinuationResult,
+    DesignMargin,
+    SpecialPointRecord,
+    TrimBranch,
+)
 
 __all__ = ["EXTENDED_SCHEMA_VERSION", "KIND_CONTINUATION", "READABLE_SCHEMA_VERSIONS", "SCHEMA_VERSION",
            "completeness", "open_result", "read_branch", "read_continuation", "read_result", "write_branch",
@@ -52,15 +54,6 @@ __all__ = ["EXTENDED_SCHEMA_VERSION", "KIND_CONTINUATION", "READABLE_SCHEMA_VERS
 
 KIND_CONTINUATION = "continuation"
 OPTIONAL_GROUPS = ("cycles", "curves")          # written only when the run has them (schema version 2)
-# a branch's group (besides its parameter, special points, altitude mode and design data): its trims,
-# their spectra and stability, and how the engine ended it
-BRANCH_LAYOUT = Layout(
-    tables=(Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
-            Table("outputs", "output_names", "output_units")),
-    columns=(Column("eigenvalues", complex, "1/s"), Column("n_unstable", np.int64), Column("stable", bool),
-             Column("feasible", bool)),
-    attrs=(Attr("free", tuple, ()), Attr("stop_reason"), Attr("message"), Attr("n_function_evals", int, 0),
-           Attr("n_newton_iterations", int, 0), Attr("elapsed_s", float, 0.0)))
 
 _SP_FIXED = ("kind", "name", "index", "parameter", "precision", "converged", "n_unstable_before",
              "n_unstable_after", "states", "controls", "outputs")   # every kind's columns

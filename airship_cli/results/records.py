@@ -4,7 +4,9 @@ plots read (the readers of :mod:`airship_cli.results` give the same objects back
 ``results/`` is the sink of the data flow: it imports no producer (maneuver, simulation, batch, calibration);
 the producers import these types from here (their old names, e.g. ``airship_cli.simulation.result``, are
 re-exports). Every run shares one :class:`RunHeader` (the tool, the scenario and vehicle text, the time);
-the schema version and kind are the file's (:mod:`airship_cli.results.h5io`). The records of two-parameter
+the schema version and kind are the file's (:mod:`airship_cli.results.h5io`). Beside each record type
+whose group is written generically stands its :class:`~airship_cli.results.layout.Layout` (``BRANCH_LAYOUT``,
+``RUN_LAYOUT``): a new dataset of a record is its field here and one row in its layout. The records of two-parameter
 curves and of limit cycles are in :mod:`airship_cli.results.records_curves`. A special point's own fields
 (a Hopf point's frequency …) are data of its kind (:mod:`airship_cli.continuation.kinds`).
 """
@@ -19,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from airship_cli.columns import NamedColumns
+from airship_cli.results.layout import Attr, Column, Layout, Table
 from airship_cli.results.records_curves import ManeuverCurve, ManeuverCycles
 
 # the units of a simulated phase's metrics and of a run's (SI; /simulations/<run>/phases/metrics, summary)
@@ -170,6 +173,17 @@ class TrimBranch(NamedColumns):
         return [self.parameter_name, *self.table_names()]
 
 
+# a branch's group (besides its parameter, special points, altitude mode and design data): its trims,
+# their spectra and stability, and how the engine ended it
+BRANCH_LAYOUT = Layout(
+    tables=(Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
+            Table("outputs", "output_names", "output_units")),
+    columns=(Column("eigenvalues", complex, "1/s"), Column("n_unstable", np.int64), Column("stable", bool),
+             Column("feasible", bool)),
+    attrs=(Attr("free", tuple, ()), Attr("stop_reason"), Attr("message"), Attr("n_function_evals", int, 0),
+           Attr("n_newton_iterations", int, 0), Attr("elapsed_s", float, 0.0)))
+
+
 @dataclass(frozen=True)
 class ContinuationResult(RunHeader):
     """A whole `airship continue` run: the header, its branches, and the limit cycles (scenario key
@@ -228,6 +242,14 @@ class SimulationRun(NamedColumns):
 
     def quantity_names(self) -> list[str]:
         return ["time", *self.table_names()]
+
+
+# a run's group (besides its phases and summary): the samples, with names and units, and its verdict
+RUN_LAYOUT = Layout(
+    tables=(Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
+            Table("outputs", "output_names", "output_units")),
+    columns=(Column("time", float, "s"),),
+    attrs=(Attr("status", str, "ok"), Attr("message", str, "")))
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from airship_cli.results.layout import Attr, Column, Layout, Table
+
 if TYPE_CHECKING:   # the engine's cycles (collocation + scipy.interpolate: ~0.7 s to import) only for the type
     from airship_cli.continuation.periodic import CycleBranch
 
@@ -66,6 +68,16 @@ class ManeuverCurve:
 
     def special(self, kind: str | None = None) -> list[CurvePoint]:
         return [p for p in self.special_points if kind is None or p.kind == kind]
+
+
+# a curve's group (besides its special points and start): its points, their stability and where it ends
+CURVE_LAYOUT = Layout(
+    tables=(Table("parameters", "parameter_names", "parameter_units"),
+            Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
+            Table("outputs", "output_names", "output_units")),
+    columns=(Column("eigenvalues", complex), Column("omega", float, "rad/s"), Column("neutral_saddle", bool),
+             Column("special_mask", bool)),
+    attrs=(Attr("kind"), Attr("source"), Attr("stop_reason"), Attr("message")))
 
 
 # -- limit cycles ------------------------------------------------------------------------------

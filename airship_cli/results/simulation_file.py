@@ -18,10 +18,6 @@ import h5py
 import numpy as np
 
 from airship_cli.results.h5io import (
-    Attr,
-    Column,
-    Layout,
-    Table,
     read_file,
     read_record,
     text_list,
@@ -30,17 +26,11 @@ from airship_cli.results.h5io import (
     write_record,
     write_strings,
 )
-from airship_cli.results.records import METRIC_UNITS, PhaseRecord, SimulationResult, SimulationRun
+from airship_cli.results.records import METRIC_UNITS, RUN_LAYOUT, PhaseRecord, SimulationResult, SimulationRun
 
 KIND_SIMULATION = "simulation"
 
 
-# a run's group (besides its phases and summary): the samples, with names and units, and its verdict
-RUN_LAYOUT = Layout(
-    tables=(Table("states", "state_names", "state_units"), Table("controls", "control_names", "control_units"),
-            Table("outputs", "output_names", "output_units")),
-    columns=(Column("time", float, "s"),),
-    attrs=(Attr("status", str, "ok"), Attr("message", str, "")))
 
 
 def _write_run(group: h5py.Group, run: SimulationRun) -> None:
