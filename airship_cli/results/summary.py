@@ -11,6 +11,7 @@ import h5py
 import numpy as np
 
 from airship_cli.errors import ResultFileError
+from airship_cli.results.h5io import dataset, group_of, guarded
 from airship_cli.results.records import BatchSummary
 
 KIND_BATCH = "batch"
@@ -35,11 +36,13 @@ def read_summary(path: str | Path) -> BatchSummary:
     with f:
         if _decode(f.attrs.get("kind")) != KIND_BATCH:
             raise ResultFileError("not a batch summary file", source=str(path))
-        units: dict[str, Any] = {}
-        groups = {}
-        for group in SUMMARY_GROUPS:
-            groups[group] = {k: _decode(ds[()]) for k, ds in f[group].items()}
-            for k, ds in f[group].items():
-                if "units" in ds.attrs:
-                    units[f"{group}/{k}"] = _decode(ds.attrs["units"])
-        return BatchSummary(attrs={k: _decode(v) for k, v in f.attrs.items()}, units=units, **groups)
+        with guarded(path):
+            units: dict[str, Any] = {}
+            groups = {}
+            for name in SUMMARY_GROUPS:
+                group = group_of(f, name)
+                groups[name] = {k: _decode(dataset(group, k)[()]) for k in list(group.keys())}
+                for k in groups[name]:
+                    if "units" in group[k].attrs:
+                        units[f"{name}/{k}"] = _decode(group[k].attrs["units"])
+            return BatchSummary(attrs={k: _decode(v) for k, v in f.attrs.items()}, units=units, **groups)

@@ -93,3 +93,13 @@ def test_reading_and_writing_results_loads_no_producer(tmp_path):
     assert "results" in layers
     assert not layers & {"maneuver", "simulation", "batch", "calibration", "plotting", "cli", "api"}, layers
     assert not loaded & {"airship_cli.continuation.periodic", "airship_cli.results.cycles", "scipy.interpolate"}
+
+
+def test_a_batch_summary_without_a_group_is_a_result_file_error_not_a_traceback(tmp_path):
+    path = _summary_file(tmp_path / "summary.h5")
+    with h5py.File(path, "r+") as f:
+        del f["envelope"]
+    with pytest.raises(ResultFileError) as exc:
+        read_any(path)
+    assert exc.value.source == str(path)
+    assert exc.value.message == "incomplete result file: missing the /envelope group"
