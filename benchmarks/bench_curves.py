@@ -1,74 +1,82 @@
 """Two-parameter curves against one-parameter branches: the cost of a curve point as a ratio to
-the cost of a branch point of the same problem, both at the same fixed step and number of points
-(issue 15 asks for at most 3×).
+the cost of a branch point of the same problem, both at the same fixed step and number of points,
+run alternately so that both see the same load (issue 15 asks for at most 3×).
 
-- straight_level: the constrained airship problem (8 states + 3 freed controls): the branch in the
-  elevator against the Hopf curve in (elevator, density) and the V_max saturation curve;
-- bratu: u'' + λeᵘ + μ = 0 on 24 grid points: the branch in λ against the fold curve in (λ, μ).
+- straight_level_density, level_turn_beta (scenarios/envelopes/): the constrained airship problem
+  (8 states + 3 freed controls): the branch in the elevator against the scenario's Hopf curve (in
+  density, in β) and a saturation curve;
+- generic scenarios (scenarios/examples/, the model a Python function without a Jacobian: finite
+  differences): the Brusselator cell's branch in B against its Hopf curve B = 1 + A², the cusp
+  normal form's branch against its fold curve;
+- bratu: u'' + λeᵘ + μ = 0 on 24 grid points (analytic Jacobian): the branch in λ against the fold
+  curve in (λ, μ).
 """
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
+from airship_cli import api
+from airship_cli.continuation import BRANCH_POINT, FOLD, ContinuationSettings, continue_branch
+from airship_cli.continuation import examples as ex
+from airship_cli.continuation.codim2 import TwoParameterProblem, continue_fold_curve
+from airship_cli.maneuver.curves import find_point, follow_curve, second_parameter
+from airship_cli.maneuver.problem import build_problem
+from airship_cli.maneuver.run import start_point
+
 ROOT = Path(__file__).resolve().parent.parent
-REPEATS = 3
+REPEATS = 5
 POINTS = 60
 
 
-def _best(run) -> tuple[float, int]:
-    run()  # warm up
-    best, points = float("inf"), 0
-    for _ in range(REPEATS):
-        t0 = time.perf_counter()
-        points = run()
-        best = min(best, time.perf_counter() - t0)
-    return best, points
-
-
-def _fixed(h: float, **kw):
-    from airship_cli.continuation import ContinuationSettings
-
+def _fixed(h: float, **kw) -> ContinuationSettings:
     return ContinuationSettings(initial_step=h, min_step=h * 1e-3, max_step=h, max_points=POINTS, **kw)
 
 
-def _airship_rows() -> list[tuple[str, float, int]]:
-    from airship_cli import api
-    from airship_cli.continuation import continue_branch
-    from airship_cli.maneuver.curves import follow_curve
-    from airship_cli.maneuver.problem import build_problem
-    from airship_cli.maneuver.run import start_point
+def _alternating(runs) -> list[tuple[float, int]]:
+    """(best seconds, points) of each run, the runs taken in turn REPEATS times after a warm-up."""
+    for run in runs:
+        run()
+    best, points = [math.inf] * len(runs), [0] * len(runs)
+    for _ in range(REPEATS):
+        for i, run in enumerate(runs):
+            t0 = time.perf_counter()
+            points[i] = run()
+            best[i] = min(best[i], time.perf_counter() - t0)
+    return list(zip(best, points, strict=True))
 
-    scenario = api.load_scenario(ROOT / "scenarios" / "straight_level.yaml")
+
+def _scenario_rows(path: str, curves: tuple[str, ...], h: float = 0.01) -> list[tuple[str, float, int]]:
+    """The scenario's branch and the named curves of its ``curves:`` (fixed steps, POINTS points)."""
+    scenario = api.load_scenario(ROOT / "scenarios" / path)
+    stem = scenario.name
     result = api.run_continuation(scenario)
-    points = result.branches["main"].special_points
-    hopf = next(p for p in points if p.kind == "H")
-    vmax = next(p for p in points if p.name == "V_max")
     mp = build_problem(scenario)
     u0, lam0 = start_point(mp)
-    branch_settings = _fixed(0.01, parameter_min=-1.0, parameter_max=1.0, events=mp.events)
-    curve_settings = _fixed(0.01, parameter_min=0.01, parameter_max=1.0)
+    swept = scenario.parameter
+    branch_settings = _fixed(h, parameter_min=swept.minimum, parameter_max=swept.maximum, events=mp.events)
+    runs, names = [lambda: len(continue_branch(mp.problem, u0, lam0, branch_settings))], [f"{stem} branch"]
+    for request in (r for r in scenario.curves if r.name in curves):
+        point = find_point(result, request.source)
+        to_si = second_parameter(mp, request.parameter).to_si
+        lo, hi = sorted(v * to_si for v in request.range)
+        settings = _fixed(h, parameter_min=lo, parameter_max=hi, direction=-1 if request.direction == "down" else 1)
 
-    def branch():
-        return len(continue_branch(mp.problem, u0, lam0, branch_settings))
+        def curve(point=point, request=request, settings=settings):
+            return len(follow_curve(result, point, request.parameter, request.range, scenario=scenario,
+                                    settings=settings))
 
-    def curve(point):
-        return lambda: len(follow_curve(result, point, "density_kgpm3", (0.01, 1.0), scenario=scenario,
-                                        settings=curve_settings))
-
-    return [("straight_level branch", *_best(branch)), ("straight_level H curve", *_best(curve(hopf))),
-            ("straight_level SAT curve", *_best(curve(vmax)))]
+        runs.append(curve)
+        names.append(f"{stem} {request.name}")
+    return [(name, *row) for name, row in zip(names, _alternating(runs), strict=True)]
 
 
 def _bratu_rows() -> list[tuple[str, float, int]]:
-    from airship_cli.continuation import BRANCH_POINT, FOLD, continue_branch
-    from airship_cli.continuation import examples as ex
-    from airship_cli.continuation.codim2 import TwoParameterProblem, continue_fold_curve
-
     problem, u0, lam0 = ex.bratu(24)
     n = problem.n_unknowns
 
@@ -89,16 +97,20 @@ def _bratu_rows() -> list[tuple[str, float, int]]:
     def curve():
         return len(continue_fold_curve(two, fold.unknowns, fold.parameter, 0.0, _fixed(0.05, parameter_max=5.0)))
 
-    return [("bratu branch", *_best(branch)), ("bratu LP curve", *_best(curve))]
+    rows = _alternating([branch, curve])
+    return [("bratu branch", *rows[0]), ("bratu LP curve", *rows[1])]
 
 
 def main() -> None:
-    print(f"{'run':26s} {'points':>6s} {'s':>8s} {'ms/point':>9s} {'ratio':>6s}")
-    for rows in (_airship_rows(), _bratu_rows()):
+    print(f"{'run':40s} {'points':>6s} {'s':>8s} {'ms/point':>9s} {'ratio':>6s}")
+    for rows in (_scenario_rows("envelopes/straight_level_density.yaml", ("hopf_density", "vmax_density")),
+                 _scenario_rows("envelopes/level_turn_beta.yaml", ("hopf_beta", "throttle_max_beta")),
+                 _scenario_rows("examples/brusselator_cell.yaml", ("hopf",), h=0.02),
+                 _scenario_rows("examples/cusp.yaml", ("fold_ab",), h=0.02), _bratu_rows()):
         base = rows[0][1] / rows[0][2]
         for name, seconds, points in rows:
             per = seconds / points
-            print(f"{name:26s} {points:6d} {seconds:8.3f} {1e3 * per:9.2f} {per / base:6.2f}")
+            print(f"{name:40s} {points:6d} {seconds:8.3f} {1e3 * per:9.2f} {per / base:6.2f}")
 
 
 if __name__ == "__main__":

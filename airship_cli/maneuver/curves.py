@@ -18,20 +18,30 @@ from pathlib import Path
 
 import numpy as np
 
+from airship_cli import model
 from airship_cli.continuation import HOPF, ContinuationSettings, Event, Problem, continue_branch
 from airship_cli.continuation.codim2 import TwoParameterProblem, continue_fold_curve, continue_hopf_curve
 from airship_cli.continuation.codim2.curve import bound_events
 from airship_cli.errors import ConvergenceError
+from airship_cli.maneuver.convert import names_and_units
 from airship_cli.maneuver.problem import (
     COMPLEX_STEP,
     ManeuverProblem,
     SecondSlot,
+    TrimSpec,
     build_problem,
+    trim_spec,
     two_parameter_residual,
 )
 from airship_cli.maneuver.result import ContinuationResult, SpecialPointRecord
+from airship_cli.model import equations as eq
+from airship_cli.model.atmosphere import altitude_from_density, density_from_altitude
+from airship_cli.model.outputs import outputs as model_outputs
 from airship_cli.results.records_curves import CurvePoint, ManeuverCurve  # the records, re-exported here
 from airship_cli.scenario import GenericSystem, Scenario, scenario_from_text
+from airship_cli.scenario.curves import parse_source
+from airship_cli.scenario.names import airship_names
+from airship_cli.units import si_label, split_key
 
 CURVE_KINDS = ("LP", "H", "SAT")
 
@@ -64,11 +74,6 @@ def second_parameter(mp: ManeuverProblem, key: str) -> SecondParameter:
 
 
 def _airship_second(mp: ManeuverProblem, key: str) -> SecondParameter:
-    from airship_cli import model
-    from airship_cli.model.atmosphere import altitude_from_density
-    from airship_cli.scenario.names import airship_names
-    from airship_cli.units import si_label, split_key
-
     names, scenario, layout = airship_names(), mp.scenario, mp.layout
     swept = scenario.parameter
     constraints = {c.quantity.name: c for c in scenario.constraints}
@@ -103,13 +108,20 @@ def two_parameter_problem(mp: ManeuverProblem, second: SecondParameter) -> TwoPa
     problem = mp.problem
     if mp.layout is None:
         residual = _generic_residual(mp, second)
-        jacobian = None
+        jacobian = spec = None
     else:
-        residual = two_parameter_residual(mp.layout, SecondSlot(second.kind, second.index))
+        slot = SecondSlot(second.kind, second.index)
+        residual = two_parameter_residual(mp.layout, slot)
+        spec = trim_spec(mp.layout, slot)
         safe = mp.layout.complex_step_safe and second.kind != "altitude"
         jacobian = _complex_step(residual) if safe else None
+    value_and_jacobian = None if jacobian is None else _value_and_complex_step(residual)
+    directional = None if jacobian is None else _directional_complex_step(residual)
+    if spec is not None:  # the compiled trim equations: one kernel call each
+        jacobian, value_and_jacobian = _compiled_jacobians(spec)
     return TwoParameterProblem(residual=residual, n_unknowns=problem.n_unknowns, n_states=problem.n_states,
-                               jacobian=jacobian, batched=problem.batched, batched_jacobian=jacobian is not None,
+                               jacobian=jacobian, value_and_jacobian=value_and_jacobian, directional=directional,
+                               batched=problem.batched, batched_jacobian=jacobian is not None,
                                unknown_names=problem.unknown_names,
                                parameter_names=(problem.parameter_name, second.name),
                                unknown_scales=problem.unknown_scales,
@@ -120,16 +132,65 @@ def _complex_step(residual):
     """[∂F/∂u | ∂F/∂p1 | ∂F/∂p2] by complex steps, of one point or batched over columns (k, N, N+2),
     all in one residual call."""
     def jacobian(u, p1, p2):
-        X = np.vstack([np.reshape(u, (np.shape(u)[0], -1)), np.reshape(p1, (1, -1)), np.reshape(p2, (1, -1))])
-        m, k = X.shape
-        Z = np.repeat(X.astype(complex)[:, :, None], m, axis=2)  # (m, k, m): point, then direction
-        Z[np.arange(m), :, np.arange(m)] += 1j * COMPLEX_STEP
+        u2 = np.reshape(u, (np.shape(u)[0], -1))
+        k, m = u2.shape[1], u2.shape[0] + 2
+        Z = np.empty((m, k, m), dtype=complex)  # (m, k, m): point, then direction
+        Z[:-2] = u2[:, :, None]
+        Z[-2] = np.reshape(p1, (-1, 1))
+        Z[-1] = np.reshape(p2, (-1, 1))
+        diagonal = np.arange(m)
+        Z[diagonal, :, diagonal] += 1j * COMPLEX_STEP
         flat = Z.reshape(m, k * m)
         out = residual(flat[:-2], flat[-2], flat[-1]).imag.reshape(-1, k, m) / COMPLEX_STEP
         out = out.transpose(1, 0, 2)
         return out[0] if np.ndim(u) == 1 else out
 
     return jacobian
+
+
+def _compiled_jacobians(spec: TrimSpec):
+    """(jacobian, value_and_jacobian) of the compiled trim equations: per point one call of
+    ``eq.trim_jacobian`` (complex steps inside the kernel, the numbers of :func:`_complex_step`),
+    the value by ``eq.trim_point``."""
+    pv, base, slots, rows = spec.pv, spec.base, spec.slots, spec.rows
+    M = slots.size
+    point, jac = eq.trim_point, eq.trim_jacobian
+
+    def jacobian(u, p1, p2):
+        if np.ndim(u) == 1:
+            return jac(pv, base, slots, rows, np.asarray(u, dtype=float), float(p1), float(p2), M)
+        U = np.ascontiguousarray(u.T, dtype=float)
+        p1, p2 = np.broadcast_to(p1, U.shape[:1]).tolist(), np.broadcast_to(p2, U.shape[:1]).tolist()
+        return np.array([jac(pv, base, slots, rows, U[k], p1[k], p2[k], M) for k in range(U.shape[0])])
+
+    def value_and_jacobian(u, p1, p2):
+        u, p1, p2 = np.asarray(u, dtype=float), float(p1), float(p2)
+        return point(pv, base, slots, rows, u, p1, p2), jac(pv, base, slots, rows, u, p1, p2, M)
+
+    return jacobian, value_and_jacobian
+
+
+def _directional_complex_step(residual):
+    """∂F/∂u · v of columns by one residual call on the complex columns u + i·h·v."""
+    def directional(u, p1, p2, v):
+        return residual(u + (1j * COMPLEX_STEP) * v, p1, p2).imag / COMPLEX_STEP
+
+    return directional
+
+
+def _value_and_complex_step(residual):
+    """(F, [∂F/∂u | ∂F/∂p1 | ∂F/∂p2]) at one point from the one residual call of its complex
+    steps: F is the real part of a column (the step 1e-30 i changes it by 1e-60 relative)."""
+    def value_and_jacobian(u, p1, p2):
+        m = u.shape[0] + 2
+        Z = np.empty((m, m), dtype=complex)
+        Z[:-2] = u[:, None]
+        Z[-2], Z[-1] = p1, p2
+        Z.flat[::m + 1] += 1j * COMPLEX_STEP
+        out = residual(Z[:-2], Z[-2], Z[-1])
+        return out[:, 0].real.copy(), out.imag / COMPLEX_STEP
+
+    return value_and_jacobian
 
 
 def _generic_residual(mp: ManeuverProblem, second: SecondParameter):
@@ -146,8 +207,6 @@ def _generic_residual(mp: ManeuverProblem, second: SecondParameter):
 
 def _airship_inputs(mp: ManeuverProblem, second: SecondParameter, u, p1, p2):
     """(x, controls, density) with p2 applied (controls copied, batched columns allowed)."""
-    from airship_cli.model.atmosphere import density_from_altitude
-
     x, controls, density = mp.layout.split(u, p1)
     if second.kind == "control":
         controls = np.array(controls, dtype=np.result_type(controls, p2))
@@ -203,8 +262,6 @@ def follow_curve(result: ContinuationResult | Scenario, point: SpecialPointRecor
 
 
 def _si_unit(scenario: Scenario) -> str:
-    from airship_cli.units import si_label
-
     return si_label(scenario.parameter.quantity.dimension)
 
 
@@ -285,9 +342,6 @@ def _from_curve(mp, second, curve, label: str, kind: str, source: str) -> Maneuv
 
 def _record(mp, second, label, kind, source, unknowns, parameters, eigenvalues, omega, neutral, mask,
             points, stop_reason, message) -> ManeuverCurve:
-    from airship_cli.maneuver.convert import names_and_units
-    from airship_cli.units import si_label
-
     snames, sunits, cnames, cunits, onames, ounits = names_and_units(mp)
     states, controls, outputs = _columns(mp, second, unknowns, parameters)
     p = mp.scenario.parameter
@@ -306,11 +360,9 @@ def _columns(mp, second, unknowns: np.ndarray, parameters: np.ndarray):
     if mp.layout is None:
         n = unknowns.shape[0]
         return unknowns.copy(), np.zeros((n, 0)), np.zeros((n, 0))
-    from airship_cli import model
-
     x, controls, density = _airship_inputs(mp, second, unknowns.T, parameters[:, 0], parameters[:, 1])
     density = np.broadcast_to(np.asarray(density, dtype=float), parameters[:, 0].shape)
-    out = model.outputs(x, controls, density, mp.layout.vehicle)
+    out = model_outputs(x, controls, density, mp.layout.vehicle)
     return x.T.copy(), np.asarray(controls).T.copy(), np.asarray(out).T.copy()
 
 
@@ -318,8 +370,6 @@ def _columns(mp, second, unknowns: np.ndarray, parameters: np.ndarray):
 # -- the scenario's curves: entries ---------------------------------------------------------------
 def find_point(result: ContinuationResult, source: str) -> SpecialPointRecord:
     """The point ``source`` (``main:H1``, ``main:LP2``, ``main:SAT throttle_max``) of ``result``."""
-    from airship_cli.scenario.curves import parse_source
-
     parsed = parse_source(source)
     if parsed is None:
         raise ValueError(f"not a point reference: {source!r}")

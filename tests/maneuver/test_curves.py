@@ -12,7 +12,9 @@ import pytest
 
 from airship_cli import api
 from airship_cli.continuation import ContinuationSettings, Event
+from airship_cli.maneuver import curves
 from airship_cli.maneuver.curves import follow_curve
+from airship_cli.maneuver.problem import SecondSlot, build_problem, two_parameter_residual
 
 ROOT = Path(__file__).resolve().parents[2]
 STRAIGHT_LEVEL = ROOT / "scenarios" / "straight_level.yaml"
@@ -196,3 +198,25 @@ def test_a_version_1_file_with_curves_still_reads_and_version_3_is_refused(tmp_p
         f.attrs["schema_version"] = 3
     with pytest.raises(ResultFileError, match="schema version 1 or 2"):
         api.read_result(path)
+
+
+def test_compiled_curve_jacobians_equal_complex_steps_of_the_residual_to_the_bit():
+    """The curve problem's value, Jacobian (one point, batched) and Jacobian-vector products from the
+    compiled trim kernels are the numbers of complex steps of its residual (issue 15's speed)."""
+    scenario, result = level_branch()
+    mp = build_problem(scenario)
+    second = curves.second_parameter(mp, "density_kgpm3")
+    problem = curves.two_parameter_problem(mp, second)
+    residual = two_parameter_residual(mp.layout, SecondSlot(second.kind, second.index))
+    X = np.concatenate([curves._unknowns(mp, hopf_of(result)), [hopf_of(result).parameter, second.value]])
+    reference = curves._complex_step(residual)
+    u, p1, p2 = X[:-2], X[-2], X[-1]
+    F, J = problem.value_and_jacobian(u, p1, p2)
+    assert np.array_equal(J, reference(u, p1, p2)) and np.array_equal(problem.jacobian(u, p1, p2), J)
+    assert np.array_equal(F, residual(u, float(p1), float(p2)))
+    cols = X[:, None] * (1.0 + 1e-3 * np.arange(3))[None, :]
+    assert np.array_equal(problem.jacobian(cols[:-2], cols[-2], cols[-1]), reference(cols[:-2], cols[-2], cols[-1]))
+    v = np.random.default_rng(2).standard_normal((u.size, 3))
+    products = problem.directional(cols[:-2], cols[-2], cols[-1], v)
+    expected = np.einsum("kij,jk->ik", reference(cols[:-2], cols[-2], cols[-1])[:, :, :u.size], v)
+    assert np.max(np.abs(products - expected)) <= 1e-12 * np.max(np.abs(expected))

@@ -3,7 +3,8 @@
 Generic (knows nothing about airships). A :class:`TwoParameterProblem` F(u, p1, p2) = 0 has
 u = [n states, extra unknowns]; a fold is a singularity of the full N×N ∂F/∂u, a Hopf point one
 of the n×n state block. Curves are minimally augmented systems (Govaerts; as MATCONT) continued by
-the engine's own loop: :mod:`.fold`, :mod:`.hopf` (with :mod:`.bordered` and :mod:`.augmented`),
+the engine's own loop: :mod:`.fold`, :mod:`.hopf` (with :mod:`.bordered`, :mod:`.augmented` and
+:mod:`.plane`: the first Lyapunov coefficient from the derivatives the Hopf system's Jacobian takes),
 test functions in :mod:`.spectrum` and the systems, normal-form coefficients in
 :mod:`.coefficients`, the runs in :mod:`.curve`, results in :mod:`.result`.
 """

@@ -17,6 +17,7 @@ from ..problem import FD_CENTRAL_STEP, Problem
 from .problem import TwoParameterEvaluator
 
 _CACHE = 16
+SECOND_STEP = np.finfo(float).eps ** 0.25  # second differences of exact Jacobians
 
 
 class AugmentedSystem:
@@ -50,9 +51,9 @@ class AugmentedSystem:
         raise NotImplementedError
 
     # -- shared pieces -------------------------------------------------------------------
-    def cached(self, key: np.ndarray, compute):
-        """compute() memoised on the bytes of ``key`` (the last few points)."""
-        k = key.tobytes()
+    def cached(self, key: np.ndarray | bytes, compute):
+        """compute() memoised on ``key`` or its bytes (the last few points)."""
+        k = key if isinstance(key, bytes) else key.tobytes()
         hit = self._cache.get(k)
         if hit is None:
             hit = compute()
@@ -69,14 +70,44 @@ class AugmentedSystem:
         """(∂/∂ε) J(X + ε v̂) for each u-vector v (v̂ = [v, 0, 0]): the (N, N + 2) arrays whose
         column j is ∂(F_u v)/∂X_j. Central differences of Jacobians, all in one batched call."""
         ev, N = self.ev, self.N
-        weight = np.abs(X[:N]) + ev.scale[:N]
-        cols, steps = [], []
-        for v in vectors:
-            size = float(np.max(np.abs(v) / weight))
-            eps = self._delta / size if size > 0 else 1.0
-            d = np.zeros_like(X)
-            d[:N] = eps * v
-            cols += [X + d, X - d]
-            steps.append(2.0 * eps)
-        Js = ev.jacobians(np.column_stack(cols))
-        return [(Js[2 * i] - Js[2 * i + 1]) / steps[i] for i in range(len(vectors))]
+        vecs = np.array(vectors)  # (k, N)
+        eps = self._steps(X, vecs, self._delta)
+        d = vecs * eps[:, None]
+        cols = np.empty((2 * len(vecs), X.shape[0]))  # X ± d alternately, transposed below
+        cols[:] = X
+        cols[0::2, :N] += d
+        cols[1::2, :N] -= d
+        Js = ev.jacobians(cols.T)
+        return list((Js[0::2] - Js[1::2]) / (2.0 * eps[:, None, None]))
+
+    def _steps(self, X: np.ndarray, vecs: np.ndarray, delta: float) -> np.ndarray:
+        """The step along each row of ``vecs``: ``delta`` relative to the scale of each component."""
+        size = (np.abs(vecs) / (np.abs(X[:self.N]) + self.ev.scale[:self.N])).max(axis=1)
+        zero = size == 0.0
+        return delta / size if not zero.any() else np.where(zero, 1.0, delta / np.where(zero, 1.0, size))
+
+    def second_derivative_product(self, X: np.ndarray, J: np.ndarray, directions: list[np.ndarray],
+                                  y: np.ndarray) -> np.ndarray:
+        """Σ_c (∂²/∂ε²) A(X + ε ĉ) y over the state vectors c of ``directions`` (A the state block,
+        y complex allowed): second differences about A y = J[:n, :n] y of the products A(X ± δ ĉ) y,
+        δ = :data:`SECOND_STEP` relative to the scale of each component (for exact Jacobians:
+        error O(δ²) + O(ε/δ²)), all products in one call."""
+        ev, N, n = self.ev, self.N, self.n
+        k = len(directions)
+        C = np.zeros((k, N))
+        C[:, :n] = directions
+        eps = self._steps(X, C, SECOND_STEP)
+        d = C * eps[:, None]
+        points = np.empty((4 * k, X.shape[0]))  # per direction: X + δc twice, X − δc twice
+        points[:] = X
+        points[0::4, :N] += d
+        points[1::4, :N] += d
+        points[2::4, :N] -= d
+        points[3::4, :N] -= d
+        V = np.zeros((N, 4 * k))  # along Re y, Im y at each point
+        V[:n, 0::2] = y.real[:, None]
+        V[:n, 1::2] = y.imag[:, None]
+        P = ev.directional(points.T, V)[:n]
+        P = P[:, 0::2] + 1j * P[:, 1::2]  # (n, 2k): A(X + δc) y, A(X − δc) y for each c
+        Ay = J[:n, :n] @ y
+        return ((P[:, 0::2] + P[:, 1::2] - 2.0 * Ay[:, None]) / (eps * eps)).sum(axis=1)

@@ -13,6 +13,7 @@ n − 2, i.e. where A has eigenvalues ±i√κ (κ > 0: a Hopf pair; κ < 0: a n
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 from scipy.linalg import lapack
@@ -50,15 +51,26 @@ def fold_solve(Fu: np.ndarray, b: np.ndarray, c: np.ndarray) -> FoldSolution:
 def hopf_solve(A: np.ndarray, kappa: float, B: np.ndarray, C: np.ndarray) -> HopfSolution:
     n = A.shape[0]
     A2 = np.einsum("ij,jk->ik", A, A)  # not BLAS: threaded gemm on an 8×8 costs ms under load
-    A2[np.diag_indices(n)] += kappa
+    A2.flat[::n + 1] += kappa
     M = np.zeros((n + 2, n + 2))
     M[:n, :n], M[:n, n:], M[n:, :n] = A2, B, C.T
     lu, piv = _factor(M)
-    e = np.eye(n + 2)[:, n:]
+    e = _units(n + 2)
     # one right-hand side at a time: a multi-column solve goes through threaded BLAS-3
-    x = np.column_stack([_dgetrs(lu, piv, e[:, k])[0] for k in range(2)])
-    y = np.column_stack([_dgetrs(lu, piv, e[:, k], trans=1)[0] for k in range(2)])
-    return HopfSolution(x[:n], y[:n], x[n:], A2)
+    x = np.empty((n + 2, 2))
+    y = np.empty((n, 2))
+    for k in range(2):
+        x[:, k] = _dgetrs(lu, piv, e[n + k])[0]
+        y[:, k] = _dgetrs(lu, piv, e[n + k], trans=1)[0][:n]
+    return HopfSolution(x[:n], y, x[n:], A2)
+
+
+@cache
+def _units(m: int) -> np.ndarray:
+    """The unit vectors of length m (rows of the identity), read-only."""
+    e = np.eye(m)
+    e.flags.writeable = False
+    return e
 
 
 def _factor(M: np.ndarray):

@@ -2,12 +2,24 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .augmented import AugmentedSystem
 from .bordered import FoldSolution, fold_borders, fold_solve
 from .forms import MultilinearForms
 from .problem import TwoParameterEvaluator
+
+
+@dataclass
+class FoldPoint:
+    """F, J and the bordered solution at one X; the derivative along v when first needed."""
+
+    F: np.ndarray
+    J: np.ndarray
+    sol: FoldSolution
+    D_v: np.ndarray | None = None
 
 
 class FoldSystem(AugmentedSystem):
@@ -25,21 +37,30 @@ class FoldSystem(AugmentedSystem):
 
     def point(self, X: np.ndarray) -> tuple[np.ndarray, FoldSolution]:
         """(J(X), the bordered solution) at X = [u, p1, p2], cached."""
+        pt = self._at(X)
+        return pt.J, pt.sol
+
+    def _at(self, X: np.ndarray) -> FoldPoint:
+        """F(X), J(X) (from one call where the problem allows) and the bordered solution, cached."""
         def compute():
-            J = self.ev.jacobian(X)
-            return J, fold_solve(J[:, :self.N], self.b, self.c)
+            F, J = self.ev.f_and_jacobian(X)
+            return FoldPoint(F, J, fold_solve(J[:, :self.N], self.b, self.c))
         return self.cached(X, compute)
 
     def residual(self, U: np.ndarray, p2: float) -> np.ndarray:
-        X = np.append(U, p2)
-        _, sol = self.point(X)
-        return np.append(self.ev.f(X), sol.g)
+        pt = self._at(np.append(U, p2))
+        return np.append(pt.F, pt.sol.g)
 
     def jacobian(self, U: np.ndarray, p2: float) -> np.ndarray:
         X = np.append(U, p2)
-        J, sol = self.point(X)
-        (D,) = self.jacobian_derivatives(X, [sol.v])
-        return np.vstack([J, -(sol.w @ D)])
+        pt = self._at(X)
+        return np.vstack([pt.J, -(pt.sol.w @ self._derivative(X, pt))])
+
+    def _derivative(self, X: np.ndarray, pt: FoldPoint) -> np.ndarray:
+        """(∂/∂ε) J(X + ε v̂) along the null vector v (cached with the point)."""
+        if pt.D_v is None:
+            (pt.D_v,) = self.jacobian_derivatives(X, [pt.sol.v])
+        return pt.D_v
 
     def adapt(self, U: np.ndarray, p2: float) -> None:
         _, sol = self.point(np.append(U, p2))
@@ -54,9 +75,15 @@ class FoldSystem(AugmentedSystem):
         return sol.v / np.linalg.norm(sol.v), sol.w / np.linalg.norm(sol.w)
 
     def cusp_test(self, U: np.ndarray, p2: float) -> float:
-        """pᵀ B(q, q): the quadratic coefficient of the fold, zero at a cusp."""
+        """pᵀ B(q, q): the quadratic coefficient of the fold, zero at a cusp. With Jacobians exact
+        to rounding and no analytic derivatives, B(q, q) = D_v q/|v| from the derivative the
+        system's Jacobian already took along v (no call of its own)."""
         X = np.append(U, p2)
         q, p = self.null_vectors(X)
+        if self.ev.exact_jacobian and self.ev.problem.derivative is None:
+            pt = self._at(X)
+            v_norm = float(np.linalg.norm(pt.sol.v))
+            return float(p @ (self._derivative(X, pt)[:, :self.N] @ q)) / v_norm
         return float(np.real(p @ MultilinearForms(self.ev, X)(q, q)))
 
     def bt_test(self, U: np.ndarray, p2: float) -> float:

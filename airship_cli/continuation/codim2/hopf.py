@@ -1,10 +1,17 @@
 """The minimally augmented Hopf system (MATCONT's ``hopf`` curve): [F; g_a; g_b] = 0 in
 U = [u, p1, κ] and p2, with κ = ω² and g_a, g_b two entries of the 2×2 G of the bordered
-A² + κI (:mod:`.bordered`), A = ∂F[:n]/∂u[:n] the state block."""
+A² + κI (:mod:`.bordered`), A = ∂F[:n]/∂u[:n] the state block.
+
+A point costs one call of F with its Jacobian (``f_and_jacobian``) per corrector iterate; where it
+is accepted, one batched call of the Jacobians along v_j and A v_j for the system's Jacobian, and
+for the first Lyapunov coefficient (GH) one call of Jacobian-vector products: l1 takes B(q, ·) from
+those derivatives and q, p from the bordered planes (:mod:`.plane`), no eigen-solve or stencils.
+"""
 
 from __future__ import annotations
 
 import itertools
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -14,10 +21,44 @@ from .augmented import AugmentedSystem
 from .bordered import HopfSolution, hopf_borders, hopf_solve, orthonormal
 from .coefficients import hopf_terms
 from .forms import MultilinearForms, StateForms
+from .plane import first_lyapunov_in_plane, plane_eigenvectors
 from .problem import TwoParameterEvaluator
 
 ENTRIES = ((0, 0), (0, 1), (1, 0), (1, 1))
 OFF_CURVE_TOL = 1e-6
+
+
+@dataclass
+class PlaneDerivatives:
+    """At a point: the derivatives (n, N + 2) of the state rows of J along v_j (``D_v``) and A v_j
+    (``D_av``) for the columns ``cols`` of V; ``E`` = [v_j, A v_j] of the first, spanning the
+    critical plane."""
+
+    cols: tuple[int, ...]
+    E: np.ndarray
+    D_v: list[np.ndarray]
+    D_av: list[np.ndarray]
+
+
+@dataclass
+class HopfPoint:
+    """What the system knows at one (X, κ), computed when first needed: F, J and the bordered
+    solution; the critical eigenvectors, the derivatives along the plane, l1 and the other
+    eigenvalues."""
+
+    X: np.ndarray
+    kappa: float
+    F: np.ndarray
+    J: np.ndarray
+    sol: HopfSolution
+    vectors: tuple[np.ndarray, np.ndarray] | None = None
+    jet: PlaneDerivatives | None = None
+    l1: float | None = None
+    rest: np.ndarray | None = None
+
+    @property
+    def A(self) -> np.ndarray:
+        return self.J[:self.sol.V.shape[0], :self.sol.V.shape[0]]
 
 
 class HopfSystem(AugmentedSystem):
@@ -38,48 +79,83 @@ class HopfSystem(AugmentedSystem):
         self.B, self.C = hopf_borders(A, omega * omega)
         self.entries = ENTRIES[0], ENTRIES[3]
         self.last_l1 = 0.0
+        # l1 from the Jacobian's derivatives needs Jacobians exact to rounding (second differences)
+        self._l1_in_plane = ev.exact_jacobian and ev.problem.derivative is None
         self.entries = self._best_entries(np.append(X0[:-1], omega * omega), float(X0[-1]))
 
     def X2(self, U: np.ndarray, p2: float) -> np.ndarray:
         """[u, p1, p2] from U = [u, p1, κ]."""
-        return np.append(U[:self.N + 1], p2)
+        X = np.empty(self.N + 2)
+        X[:-1] = U[:self.N + 1]
+        X[-1] = p2
+        return X
+
+    def at(self, U: np.ndarray, p2: float) -> HopfPoint:
+        """The :class:`HopfPoint` of (U, p2), cached."""
+        def compute():
+            X, kappa = self.X2(U, p2), float(U[-1])
+            F, J = self.ev.f_and_jacobian(X)
+            return HopfPoint(X, kappa, F, J, hopf_solve(J[:self.n, :self.n], kappa, self.B, self.C))
+        return self.cached(U.tobytes() + np.float64(p2).tobytes(), compute)
 
     def point(self, X: np.ndarray, kappa: float) -> tuple[np.ndarray, HopfSolution]:
-        def compute():
-            J = self.ev.jacobian(X)
-            return J, hopf_solve(J[:self.n, :self.n], kappa, self.B, self.C)
-        return self.cached(np.append(X, kappa), compute)
+        pt = self.at(np.append(X[:-1], kappa), float(X[-1]))
+        return pt.J, pt.sol
 
     def residual(self, U: np.ndarray, p2: float) -> np.ndarray:
-        X = self.X2(U, p2)
-        _, sol = self.point(X, float(U[-1]))
-        return np.concatenate([self.ev.f(X), [sol.G[i, j] for i, j in self.entries]])
+        pt = self.at(U, p2)
+        out = np.empty(self.N + 2)
+        out[:self.N] = pt.F
+        (i, j), (k, m) = self.entries
+        out[self.N], out[self.N + 1] = pt.sol.G[i, j], pt.sol.G[k, m]
+        return out
 
     def jacobian(self, U: np.ndarray, p2: float) -> np.ndarray:
         return self._full_jacobian(U, p2, self.entries)
 
-    def _g_rows(self, X: np.ndarray, J: np.ndarray, sol: HopfSolution, entries) -> np.ndarray:
-        """∂g_ij/∂[u, p1, p2, κ] for each entry, (len(entries), N + 3)."""
+    # -- the critical plane ----------------------------------------------------------------
+    def _vectors(self, pt: HopfPoint):
+        """(q, p) of the critical pair from the planes of V and W, or None (κ ≤ 0, degenerate)."""
+        if pt.vectors is None and pt.kappa > 0.0:
+            try:
+                pt.vectors = plane_eigenvectors(pt.A, pt.sol.V, pt.sol.W)
+            except np.linalg.LinAlgError:
+                pt.vectors = None
+        return pt.vectors
+
+    def _derivatives(self, pt: HopfPoint, entries) -> PlaneDerivatives:
+        """A's derivatives along v_j and A v_j for the columns j of ``entries``: one batched call."""
+        cols = tuple(sorted({j for _, j in entries}))
+        if pt.jet is not None and pt.jet.cols == cols:
+            return pt.jet
         n, N = self.n, self.N
-        A = J[:n, :n]
-        cols = sorted({j for _, j in entries})
-        vecs = [sol.V[:, j] for j in cols] + [A @ sol.V[:, j] for j in cols]
-        padded = [np.concatenate([v, np.zeros(N - n)]) for v in vecs]
-        Ds = [D[:n] for D in self.jacobian_derivatives(X, padded)]
-        D_v = dict(zip(cols, Ds[:len(cols)], strict=True))
-        D_av = dict(zip(cols, Ds[len(cols):], strict=True))
+        A, V = pt.A, pt.sol.V
+        vecs = [V[:, j] for j in cols] + [A @ V[:, j] for j in cols]
+        padded = np.zeros((len(vecs), N))
+        padded[:, :n] = vecs
+        Ds = [D[:n] for D in self.jacobian_derivatives(pt.X, list(padded))]
+        m = len(cols)
+        pt.jet = PlaneDerivatives(cols, np.column_stack([vecs[0], vecs[m]]), Ds[:m], Ds[m:])
+        return pt.jet
+
+    def _g_rows(self, pt: HopfPoint, entries) -> np.ndarray:
+        """∂g_ij/∂[u, p1, p2, κ] = −[w_iᵀ A_z (A v_j) + (Aᵀw_i)ᵀ A_z v_j, w_iᵀ v_j] for each entry,
+        (len(entries), N + 3)."""
+        N, A, sol = self.N, pt.A, pt.sol
+        jet = self._derivatives(pt, entries)
         rows = np.empty((len(entries), N + 3))
         for r, (i, j) in enumerate(entries):
             w = sol.W[:, i]
-            rows[r, :N + 2] = -(w @ D_av[j] + (A.T @ w) @ D_v[j])
+            k = jet.cols.index(j)
+            rows[r, :N + 2] = -(w @ jet.D_av[k] + (A.T @ w) @ jet.D_v[k])
             rows[r, N + 2] = -float(w @ sol.V[:, j])
         return rows
 
     def _full_jacobian(self, U: np.ndarray, p2: float, entries) -> np.ndarray:
         N = self.N
-        X, kappa = self.X2(U, p2), float(U[-1])
-        J, sol = self.point(X, kappa)
-        rows = self._g_rows(X, J, sol, entries)
+        pt = self.at(U, p2)
+        J = pt.J
+        rows = self._g_rows(pt, entries)
         out = np.zeros((N + len(entries), N + 3))
         out[:N, :N + 1], out[:N, N + 2] = J[:, :N + 1], J[:, N + 1]
         out[N:, :N + 1], out[N:, N + 1], out[N:, N + 2] = rows[:, :N + 1], rows[:, N + 2], rows[:, N + 1]
@@ -97,7 +173,7 @@ class HopfSystem(AugmentedSystem):
         return best
 
     def adapt(self, U: np.ndarray, p2: float) -> None:
-        _, sol = self.point(self.X2(U, p2), float(U[-1]))
+        sol = self.at(U, p2).sol
         self.B, self.C = orthonormal(sol.W), orthonormal(sol.V)
         self.clear()
 
@@ -106,19 +182,20 @@ class HopfSystem(AugmentedSystem):
         """The two entries of G not used as equations, relative to |A²|, minus a tolerance: positive
         where the continuation has left the Hopf set (rank n − 2) for a spurious branch on which only
         the chosen two entries vanish (they can meet at a BT point)."""
-        J, sol = self.point(self.X2(U, p2), float(U[-1]))
+        sol = self.at(U, p2).sol
         unused = [abs(sol.G[i, j]) for i, j in ENTRIES if (i, j) not in self.entries]
         scale = max(1.0, float(np.max(np.abs(sol.A2))))
         return max(unused) / scale - OFF_CURVE_TOL
 
     def state_matrix(self, U: np.ndarray, p2: float) -> np.ndarray:
-        J, _ = self.point(self.X2(U, p2), float(U[-1]))
-        return J[:self.n, :self.n]
+        return self.at(U, p2).A
 
     def rest_spectrum(self, U: np.ndarray, p2: float) -> np.ndarray:
         """The eigenvalues of A other than the critical pair (cached per point)."""
-        return self.cached(np.append(U, [p2, np.inf]),
-                           lambda: spectrum.rest(self.state_matrix(U, p2), float(U[-1])))
+        pt = self.at(U, p2)
+        if pt.rest is None:
+            pt.rest = spectrum.rest(pt.A, pt.kappa)
+        return pt.rest
 
     def zero_hopf_test(self, U: np.ndarray, p2: float) -> float:
         """Product of the eigenvalues other than the critical pair: zero where one of them is 0."""
@@ -132,19 +209,31 @@ class HopfSystem(AugmentedSystem):
     def lyapunov_test(self, U: np.ndarray, p2: float) -> float:
         """First Lyapunov coefficient l1 (zero at a generalized Hopf point). Where κ ≤ 0 (past a
         BT, where the segment ends) and where A is singular it repeats the last value, so no GH
-        is looked for there; a sign change through the pole of l1 at a ZH is dropped later."""
+        is looked for there; a sign change through the pole of l1 at a ZH is dropped later.
+        Exact with the problem's derivatives; else from the derivatives along the plane where the Jacobians are
+        exact, from differences of F where they are differences themselves."""
         kappa = float(U[-1])
         if kappa <= 0.0:
             return self.last_l1
-        X = self.X2(U, p2)
-        A = self.state_matrix(U, p2)
-        omega = float(np.sqrt(kappa))
-        try:
-            if self.ev.problem.derivative is not None:
-                value = hopf_terms(A, omega, StateForms(MultilinearForms(self.ev, X), self.n)).l1
-            else:
-                value = first_lyapunov(self.ev, X, A, omega)
-        except np.linalg.LinAlgError:  # A singular: a zero-Hopf point, where l1 has a pole
-            return self.last_l1
-        self.last_l1 = value
-        return value
+        pt = self.at(U, p2)
+        if pt.l1 is None:
+            try:
+                pt.l1 = self._first_lyapunov(pt)
+            except np.linalg.LinAlgError:  # A singular: a zero-Hopf point, where l1 has a pole
+                return self.last_l1
+        self.last_l1 = pt.l1
+        return pt.l1
+
+    def _first_lyapunov(self, pt: HopfPoint) -> float:
+        omega = float(np.sqrt(pt.kappa))
+        if self.ev.problem.derivative is not None:
+            return hopf_terms(pt.A, omega, StateForms(MultilinearForms(self.ev, pt.X), self.n)).l1
+        vectors = self._vectors(pt) if self._l1_in_plane else None
+        if vectors is None:
+            return first_lyapunov(self.ev, pt.X, pt.A, omega)
+        q, p = vectors
+        jet = self._derivatives(pt, self.entries)
+        n = self.n
+        DE = (jet.D_v[0][:, :n], jet.D_av[0][:, :n])
+        c_qqqbar = self.second_derivative_product(pt.X, pt.J, [q.real, q.imag], q)  # (C_aa + C_bb) q
+        return first_lyapunov_in_plane(pt.A, omega, q, p, jet.E, DE, c_qqqbar)

@@ -17,6 +17,8 @@ from ..problem import Evaluator
 Residual2 = Callable[[np.ndarray, float, float], np.ndarray]
 Jacobian2 = Callable[[np.ndarray, float, float], np.ndarray]
 Derivative = Callable[[np.ndarray, float, float, Sequence[np.ndarray]], np.ndarray]
+ValueAndJacobian2 = Callable[[np.ndarray, float, float], tuple[np.ndarray, np.ndarray]]
+Directional2 = Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True, eq=False)
@@ -34,6 +36,12 @@ class TwoParameterProblem:
     finite differences (as MATCONT, which wants symbolic derivatives for them).
     ``unknown_scales``/``parameter_scales`` are typical magnitudes (finite-difference steps and
     convergence weights, as :class:`~airship_cli.continuation.Problem`).
+    ``value_and_jacobian(u, p1, p2)``, if given, returns ``(F, [∂F/∂u | ∂F/∂p1 | ∂F/∂p2])`` at one
+    point from one call (e.g. the value and a compiled complex-step Jacobian): the curves need both
+    at every corrector iterate. ``directional(u, p1, p2, v)``, if given, returns the products
+    ∂F/∂u · v of columns, ``(N, k)`` from ``(N, k)``, ``(k,)``, ``(k,)``, ``(N, k)`` (real v; e.g.
+    complex steps of the residual), exact to rounding like the Jacobian; without it they come
+    from the Jacobians.
     """
 
     residual: Residual2
@@ -47,9 +55,11 @@ class TwoParameterProblem:
     parameter_names: tuple[str, str] = ("p1", "p2")
     unknown_scales: tuple[float, ...] | None = None
     parameter_scales: tuple[float, float] = (1.0, 1.0)
+    value_and_jacobian: ValueAndJacobian2 | None = None
+    directional: Directional2 | None = None
 
     def __post_init__(self) -> None:
-        for name in ("residual", "jacobian", "derivative"):
+        for name in ("residual", "jacobian", "derivative", "value_and_jacobian", "directional"):
             value = getattr(self, name)
             if (value is not None or name == "residual") and not callable(value):
                 raise ValueError(f"TwoParameterProblem.{name} must be callable")
@@ -99,6 +109,43 @@ class TwoParameterEvaluator(Evaluator):
         self.n_jacobian_evals += Xs.shape[1]
         N = self.N
         return np.asarray(p.jacobian(Xs[:N], Xs[N], Xs[N + 1]), dtype=float)
+
+    @property
+    def exact_jacobian(self) -> bool:
+        """Whether Jacobians are analytic or complex-step (exact to rounding), not differences."""
+        return self.problem.jacobian is not None
+
+    def f_and_jacobian(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(F(X), its ``(N, N + 2)`` Jacobian) with as few calls as the problem allows: one with
+        ``value_and_jacobian``, one batched call of the central differences and X, else two."""
+        p = self.problem
+        if p.value_and_jacobian is not None:
+            self.n_function_evals += 1
+            self.n_jacobian_evals += 1
+            F, J = p.value_and_jacobian(X[:self.N], X[self.N], X[self.N + 1])
+            return np.asarray(F, dtype=float), np.asarray(J, dtype=float)
+        if p.jacobian is not None or not self.central:
+            F = self.f(X)
+            return F, self.jacobian(X, F)
+        self.n_jacobian_evals += 1
+        m = X.shape[0]
+        h = self.fd_step * (np.abs(X) + self.scale)
+        plus, minus = X + h, X - h
+        idx = np.arange(m)
+        cols = np.empty((m, 2 * m + 1))
+        cols[:] = X[:, None]
+        cols[idx, idx] = plus
+        cols[idx, m + idx] = minus
+        values = self.f_batch(cols)  # the same columns as fd_jacobian's, and X
+        return values[:, 2 * m].copy(), (values[:, :m] - values[:, m:2 * m]) / (plus - minus)
+
+    def directional(self, Xs: np.ndarray, Vs: np.ndarray) -> np.ndarray:
+        """∂F/∂u(X_k) · v_k for the columns X_k of ``Xs`` (N + 2, k) and v_k of ``Vs`` (N, k)."""
+        p, N = self.problem, self.N
+        if p.directional is not None:
+            self.n_function_evals += Xs.shape[1]
+            return np.asarray(p.directional(Xs[:N], Xs[N], Xs[N + 1], Vs), dtype=float)
+        return np.einsum("kij,jk->ik", self.jacobians(Xs)[:, :, :N], Vs)
 
     def derivative(self, X: np.ndarray, vectors: Sequence[np.ndarray]) -> np.ndarray | None:
         """The analytic k-th derivative of F in u along ``vectors`` at X, or None."""

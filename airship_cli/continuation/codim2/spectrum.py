@@ -3,6 +3,8 @@ its critical eigenvalues, and symmetric products of it (real, continuous in the 
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 
 
@@ -18,11 +20,16 @@ def rest_product(mu: np.ndarray) -> float:
     return float(np.real(np.prod(mu))) if mu.size else 1.0
 
 
+@cache
+def _pairs(size: int) -> tuple[np.ndarray, np.ndarray]:
+    return np.triu_indices(size, 1)
+
+
 def pair_sum_product(mu: np.ndarray) -> float:
     """∏_{i<j} (μi + μj), the determinant of the bialternate product of the rest."""
     if mu.size < 2:
         return 1.0
-    i, j = np.triu_indices(mu.size, 1)
+    i, j = _pairs(mu.size)
     return float(np.real(np.prod(mu[i] + mu[j])))
 
 

@@ -1,0 +1,147 @@
+"""What a point of a fold or Hopf curve computes and from how many calls (issue 15's speed): one
+call of F with its Jacobian per corrector iterate, the Jacobian's derivatives in one batched call,
+the first Lyapunov coefficient from them (no eigen-solve, no stencils of its own), each piece
+against an independent value."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from airship_cli.continuation import ContinuationSettings
+from airship_cli.continuation.codim2 import (
+    TwoParameterEvaluator,
+    TwoParameterProblem,
+    continue_fold_curve,
+    continue_hopf_curve,
+)
+from airship_cli.continuation.codim2 import examples as ex
+from airship_cli.continuation.codim2.hopf import HopfSystem
+from airship_cli.continuation.codim2.plane import plane_eigenvectors
+from tests.continuation.reference import brusselator_l1_exact
+
+STEP = 1e-30
+
+
+def settings(**kw) -> ContinuationSettings:
+    base = dict(initial_step=0.05, max_step=0.1, max_points=80)
+    base.update(kw)
+    return ContinuationSettings(**base)
+
+
+def complex_step_brusselator(counts: dict | None = None) -> TwoParameterProblem:
+    """The Brusselator cell with its value and Jacobian from one complex-step call and
+    Jacobian-vector products by complex steps (as the airship curves), no derivatives."""
+    cell = ex.brusselator_cell()
+    counts = {} if counts is None else counts
+
+    def count(name):
+        counts[name] = counts.get(name, 0) + 1
+
+    def residual(u, b, a):
+        count("residual")
+        return cell.residual(u, b, a)
+
+    def value_and_jacobian(u, b, a):
+        count("value_and_jacobian")
+        Z = np.array([u[0], u[1], b, a], dtype=complex)[:, None] + 1j * STEP * np.eye(4)
+        out = cell.residual(Z[:2], Z[2], Z[3])
+        return out[:, 0].real.copy(), out.imag / STEP
+
+    def jacobian(u, b, a):  # batched: (k, N, N + 2) for columns
+        count("jacobian")
+        if np.ndim(u) == 1:
+            return cell.jacobian(u, b, a)
+        b, a = np.broadcast_to(b, u.shape[1:]), np.broadcast_to(a, u.shape[1:])
+        return np.array([cell.jacobian(u[:, k], b[k], a[k]) for k in range(u.shape[1])])
+
+    def directional(u, b, a, v):
+        count("directional")
+        return cell.residual(u + 1j * STEP * v, b, a).imag / STEP
+
+    return TwoParameterProblem(residual=residual, n_unknowns=2, jacobian=jacobian, batched=True,
+                               batched_jacobian=True, value_and_jacobian=value_and_jacobian, directional=directional,
+                               parameter_names=("B", "A"))
+
+
+def on_curve(a: float) -> np.ndarray:
+    """X = [x, y, B, A] on the Brusselator's Hopf curve B = 1 + A² (equilibrium (A, B/A))."""
+    return np.array([a, (1.0 + a * a) / a, 1.0 + a * a, a])
+
+
+@pytest.mark.parametrize("a", [0.7, 1.0, 2.3])
+def test_first_lyapunov_from_the_jacobian_derivatives_matches_the_exact_brusselator_value(a):
+    exact = brusselator_l1_exact(a)
+    for problem in (dataclasses.replace(ex.brusselator_cell(), derivative=None), complex_step_brusselator()):
+        ev = TwoParameterEvaluator(problem)
+        system = HopfSystem(ev, on_curve(a), a)
+        U = np.append(on_curve(a)[:-1], a * a)
+        assert system.lyapunov_test(U, a) == pytest.approx(exact, rel=1e-7)
+
+
+def test_plane_eigenvectors_are_the_critical_eigenvectors_of_any_basis_of_the_planes():
+    rng = np.random.default_rng(3)
+    omega = 1.7
+    T = rng.standard_normal((5, 5))
+    D = np.zeros((5, 5))
+    D[:2, :2] = [[0.0, omega], [-omega, 0.0]]
+    D[2:, 2:] = np.diag([-1.0, -2.0, -0.5])
+    A = T @ D @ np.linalg.inv(T)
+    V = T[:, :2] @ rng.standard_normal((2, 2))            # any basis of the right plane
+    W = np.linalg.inv(T).T[:, :2] @ rng.standard_normal((2, 2))  # and of the left one
+    q, p = plane_eigenvectors(A, V, W)
+    scale = np.linalg.norm(A)  # residuals to rounding of A's entries
+    assert np.linalg.norm(A @ q - 1j * omega * q) <= 1e-14 * scale
+    assert np.linalg.norm(A.T @ p + 1j * omega * p) <= 1e-14 * scale * np.linalg.norm(p)
+    assert np.vdot(q, q).real == pytest.approx(1.0, abs=1e-14)
+    assert abs(np.vdot(p, q) - 1.0) <= 1e-12 and abs(q.real @ q.imag) <= 1e-14
+    D[:2, :2] = [[0.5, 0.0], [0.0, -0.5]]  # a neutral saddle: no critical pair
+    assert plane_eigenvectors(T @ D @ np.linalg.inv(T), V, W) is None
+
+
+def test_hopf_curve_point_calls_the_model_once_per_corrector_iterate_and_once_for_its_derivatives():
+    counts: dict = {}
+    curve = continue_hopf_curve(complex_step_brusselator(counts), [1.0, 2.0], 2.0, 1.0, 1.0,
+                                settings(initial_step=0.02, max_step=0.02, max_points=40, parameter_max=3.0))
+    B, A = curve.parameters.T
+    assert np.max(np.abs(B - 1.0 - A * A)) <= 1e-8 and curve.n_points == 40
+    assert "residual" not in counts  # F comes with the Jacobian of every corrector iterate
+    # per regular point: the Jacobian's derivatives in one batched call and one call of products for
+    # l1 (plus the start's choice of the equations); one value_and_jacobian per corrector iterate
+    # and per accepted point, at most 4 corrector iterates
+    assert counts["jacobian"] <= curve.n_points + 3
+    assert counts["directional"] == curve.n_points
+    assert curve.n_points <= counts["value_and_jacobian"] <= 5 * curve.n_points
+
+
+def test_evaluator_gives_value_and_difference_jacobian_from_one_batched_call():
+    cell = ex.brusselator_cell()
+    calls = []
+
+    def residual(u, b, a):
+        calls.append(np.shape(u))
+        return cell.residual(u, b, a)
+
+    ev = TwoParameterEvaluator(TwoParameterProblem(residual=residual, n_unknowns=2, batched=True))
+    X = on_curve(1.3)
+    F, J = ev.f_and_jacobian(X)
+    assert calls == [(2, 9)]  # 2·4 central differences and X
+    assert np.array_equal(F, ev.f(X)) and np.array_equal(J, ev.jacobian(X))
+    assert np.max(np.abs(J - cell.jacobian(X[:2], X[2], X[3]))) <= 1e-9
+
+
+def test_gh_and_cp_without_derivatives_from_exact_jacobians():
+    """Analytic Jacobians, no derivatives: l1 from the Jacobian's derivatives places the Bautin GH
+    (l1 = 2β2) at 0 to its accuracy; the cusp test from the derivative the Jacobian takes places CP."""
+    bautin = continue_hopf_curve(dataclasses.replace(ex.bautin(), derivative=None), [0.0, 0.0], 0.0, -1.0, 1.0,
+                                 settings(parameter_min=-1.0, parameter_max=1.0))
+    (gh,) = [p for p in bautin.points if p.kind == "GH"]
+    assert abs(gh.parameters[0]) <= 1e-8 and abs(gh.parameters[1]) <= 1e-7
+    assert gh.coefficients["l2"] == pytest.approx(-4.0, rel=1e-4)
+    cusp = continue_fold_curve(dataclasses.replace(ex.cusp(), derivative=None), [1.0], -2.0, 3.0,
+                               settings(max_step=0.2, parameter_min=-1.0, parameter_max=3.0, direction=-1))
+    (cp,) = [p for p in cusp.points if p.kind == "CP"]
+    assert max(abs(v) for v in cp.parameters) <= 1e-8
+    assert cp.coefficients["c"] == pytest.approx(-1.0, abs=1e-6)
