@@ -24,6 +24,7 @@ from scipy.linalg import lapack
 
 _dgeev = lapack.dgeev
 _count_nonzero = np.count_nonzero
+_isfinite = np.isfinite
 
 
 def eigen_sorted(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -32,6 +33,8 @@ def eigen_sorted(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     A complex pair keeps LAPACK's order, +ω before −ω (the sort is stable and the pair's real
     parts are identical).
     """
+    if not _isfinite(a).all():  # LAPACK would print "DGEBAL parameter number 3 had an illegal value"
+        raise np.linalg.LinAlgError("eigenvalue computation failed: the Jacobian has NaN or inf entries")
     wr, wi, _, _, info = _dgeev(a, compute_vl=0, compute_vr=0)
     if info != 0:
         raise np.linalg.LinAlgError(f"eigenvalue computation failed (dgeev info={info})")
