@@ -12,7 +12,8 @@ domain is the description of a flight by flow angles and Euler angles:
   surface deflections below 90° (the vehicle format's largest fin deflection), the tilt within ±180°
   (where it wraps);
 - a flight leaves the domain when one of them passes ±:data:`FLIGHT_ANGLE_LIMIT` (80°), before the
-  Euler angles' singularity at θ = ±90°.
+  Euler angles' singularity at θ = ±90°, when V falls below :data:`MIN_AIRSPEED`, or when its altitude
+  leaves :data:`FLIGHT_ALTITUDE_RANGE_M`.
 """
 
 from __future__ import annotations
@@ -26,6 +27,9 @@ from airship_cli.model.names import ALPHA, BETA, CONTROLS, PHI, THETA, V
 MIN_AIRSPEED = 0.5                        # m/s
 TRIM_ANGLE_LIMIT = math.pi / 2            # rad: |α|, |β|, |φ|, |θ| of a trim strictly below
 FLIGHT_ANGLE_LIMIT = math.radians(80.0)   # rad: a flight ends when |α|, |β|, |φ| or |θ| passes it
+# m: a flight ends when its altitude leaves this range, 100 m and 1 km inside the standard atmosphere's
+# (model.atmosphere.MIN_ALTITUDE_M, MAX_ALTITUDE_M), so that a step past the bound is still evaluable
+FLIGHT_ALTITUDE_RANGE_M = (-900.0, 85_000.0)
 DOMAIN_ANGLES = ("alpha", "beta", "phi", "theta")
 _ANGLE_INDEX = (ALPHA, BETA, PHI, THETA)
 _CONTROL_DOMAIN = np.array([np.inf if c.domain is None else c.domain for c in CONTROLS])

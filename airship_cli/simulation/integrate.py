@@ -30,14 +30,13 @@ import numpy as np
 
 from airship_cli.model import OUTPUT_NAMES, outputs
 from airship_cli.model.atmosphere import isa_density
+from airship_cli.model.domain import FLIGHT_ALTITUDE_RANGE_M, FLIGHT_ANGLE_LIMIT, MIN_AIRSPEED
 from airship_cli.model.names import ALPHA, BETA, PHI, STATE12_NAMES, THETA, Z_E, V
 from airship_cli.simulation import stepping
 from airship_cli.simulation.spec import EndCondition, Integrator
 from airship_cli.simulation.stepping import Bounds
 
-MIN_AIRSPEED = 0.5
-MAX_ANGLE = math.radians(80.0)
-ALTITUDE_RANGE = (-900.0, 85_000.0)
+ALTITUDE_RANGE = FLIGHT_ALTITUDE_RANGE_M
 START_TOLERANCE = 1e-9     # |q − value| ≤ this · max(1, |value|) (SI): the flight starts at the end value
 GRID_TOLERANCE = 1e-9      # in output steps: a grid time this close to a phase end belongs to that phase
 _STATE_INDEX = {n: i for i, n in enumerate(STATE12_NAMES)}
@@ -166,11 +165,11 @@ def safety_bounds() -> tuple[Bounds, list[str]]:
     """The model's domain as terminal bounds ``y[i]·sign − offset`` (one compiled check per step) and
     their labels."""
     lo, hi = ALTITUDE_RANGE
-    rows = [(V, 1.0, MIN_AIRSPEED, -1.0, "airspeed below 0.5 m/s"),
-            (Z_E, -1.0, lo, -1.0, "altitude below -900 m"), (Z_E, -1.0, hi, 1.0, "altitude above 85 km")]
+    rows = [(V, 1.0, MIN_AIRSPEED, -1.0, f"airspeed below {MIN_AIRSPEED:g} m/s"),
+            (Z_E, -1.0, lo, -1.0, f"altitude below {lo:g} m"), (Z_E, -1.0, hi, 1.0, f"altitude above {hi / 1e3:g} km")]
     for i, name in ((ALPHA, "alpha"), (BETA, "beta"), (PHI, "phi"), (THETA, "theta")):
-        label = f"|{name}| above 80 deg (the model's domain)"
-        rows += [(i, 1.0, MAX_ANGLE, 1.0, label), (i, 1.0, -MAX_ANGLE, -1.0, label)]
+        label = f"|{name}| above {math.degrees(FLIGHT_ANGLE_LIMIT):g} deg (the model's domain)"
+        rows += [(i, 1.0, FLIGHT_ANGLE_LIMIT, 1.0, label), (i, 1.0, -FLIGHT_ANGLE_LIMIT, -1.0, label)]
     index, sign, offset, direction, labels = zip(*rows, strict=True)
     bounds = Bounds(np.array(index, np.int64), np.array(sign, float), np.array(offset, float),
                     np.array(direction, float))
