@@ -6,9 +6,17 @@ prints. Library errors become clear messages and exit codes here (0 ok, 1 run fa
 
 from __future__ import annotations
 
+import os
 import sys
 
-from airship_cli.cli.app import app, run_app
+# One BLAS thread for the command line, set before numpy loads OpenBLAS (a user's setting wins). Its
+# matrices are small (8×8 to a few hundred): the first LAPACK call of a run would start OpenBLAS's pool
+# of threads, which then spin for nothing (0.2-0.5 s CPU per command, far more on a loaded machine);
+# continuation and flights run under one BLAS thread anyway (continuation/threads.py), with the same bits.
+for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_variable, "1")
+
+from airship_cli.cli.app import app, run_app  # noqa: E402  (after the BLAS threads are set)
 
 __all__ = ["app", "main"]
 
