@@ -35,6 +35,10 @@ N_STATES = 8
 COMPLEX_STEP = 1e-30
 ALTITUDE_STEP_M = 0.5
 DENSITY_REL_STEP = 1e-4
+# |Re λ| at most this times the row's largest |λ| is a neutral mode, not an unstable one: where every force
+# scales with ρV² (straight level flight), the trims at neighbouring altitudes form a family and the height
+# mode's eigenvalue is zero; rounding gives it ±1e-18 1/s, whose sign means nothing
+NEUTRAL_REL = 1e-10
 
 
 def density_gradient(density: np.ndarray) -> np.ndarray:
@@ -92,8 +96,14 @@ def altitude_spectra(states: np.ndarray, controls: np.ndarray, density: np.ndarr
 
 
 def count_unstable(eigenvalues: np.ndarray) -> np.ndarray:
-    """(N,) number of eigenvalues with a positive real part (the engine's definition)."""
-    return np.sum(np.asarray(eigenvalues).real > 0.0, axis=-1).astype(int)
+    """(N,) number of unstable eigenvalues: complex ones with Re λ > 0 (the engine's rule, so a located Hopf
+    pair counts as the paper's stability does), real ones with Re λ above :data:`NEUTRAL_REL` times the row's
+    largest |λ| (a zero height mode computed as ±1e-18 is neutral, not unstable)."""
+    eig = np.asarray(eigenvalues)
+    scale = np.max(np.abs(eig), axis=-1, keepdims=True)
+    real = eig.imag == 0.0
+    unstable = np.where(real, eig.real > NEUTRAL_REL * scale, eig.real > 0.0)
+    return np.sum(unstable, axis=-1).astype(int)
 
 
 def _in_atmosphere(density: np.ndarray) -> np.ndarray:

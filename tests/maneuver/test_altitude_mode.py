@@ -189,3 +189,31 @@ def test_designed_table_marks_points_stable_only_at_fixed_density(level_turn):
     tight = {p.label: p for p in designed_points(b)}["tightest turn"]
     lead = float(np.max(b.eigenvalues_altitude[tight.index].real))
     assert f"{lead:+.2e} †" in text and "† stable only at fixed ρ" in text
+
+
+def test_count_unstable_treats_a_rounding_zero_as_neutral():
+    from airship_cli.maneuver.stability import count_unstable
+
+    eig = np.array([[-0.3 + 0.1j, -0.3 - 0.1j, 5.3e-18 + 0j],     # a zero eigenvalue computed as +5e-18
+                    [-0.3 + 0.1j, -0.3 - 0.1j, 4.2e-4 + 0j],      # the level turn's slow height divergence
+                    [-0.3 + 0.1j, -0.3 - 0.1j, -2.2e-19 + 0j],
+                    [1e-17 + 0.05j, 1e-17 - 0.05j, -0.2 + 0j]])   # a located Hopf pair: the paper's rule, Re > 0
+    np.testing.assert_array_equal(count_unstable(eig), [0, 1, 0, 2])
+
+
+def test_a_zero_height_mode_in_straight_level_flight_is_neutral_not_unstable():
+    """Every force of straight level flight scales with ρV²: the trims at neighbouring altitudes form a family,
+    and the height mode's eigenvalue is zero (computed as ±1e-18 1/s). Its sign decided stable_altitude row by
+    row before (a rounding change flipped 4 rows of straight_level_density); now such a trim is stable with the
+    altitude mode exactly when it is stable at fixed density."""
+    from airship_cli.api import load_scenario, run_continuation
+
+    b = run_continuation(load_scenario(scenarios_dir() / "straight_level.yaml")).branches["main"]
+    eig = b.eigenvalues_altitude
+    lead = eig.real.max(axis=1)
+    neutral = np.abs(lead) <= 1e-12 * np.abs(eig).max(axis=1)
+    assert neutral.sum() > 20            # the family: 71 of the 148 trims
+    # not the located Hopf row, whose 8×8 pair (Re +2e-17) the altitude coupling damps to Re −1.4e-5
+    clear = neutral & (np.abs(b.eigenvalues.real.max(axis=1)) > 1e-9)
+    np.testing.assert_array_equal(b.stable_altitude[clear], b.stable[clear])
+    assert b.stable[clear].any() and clear.sum() >= neutral.sum() - 1
