@@ -23,8 +23,10 @@ ABS_FLOOR = 1e-6
 # Stability flags, and the spectrum each is judged from: on a row where the golden spectrum has a
 # real part equal to zero within the float tolerance (a located Hopf point), the sign of that real
 # part is rounding noise, and so is the flag.
-STABILITY_FLAGS = {"stable": "eigenvalues", "n_unstable": "eigenvalues", "stable_altitude": "eigenvalues_altitude",
-                   "n_unstable_altitude": "eigenvalues_altitude", "stable_fixed_density_only": "eigenvalues_altitude"}
+STABILITY_FLAGS = {"stable": ("eigenvalues",), "n_unstable": ("eigenvalues",),
+                   "stable_altitude": ("eigenvalues_altitude",), "n_unstable_altitude": ("eigenvalues_altitude",),
+                   # stable and not stable_altitude: on the boundary when either spectrum is
+                   "stable_fixed_density_only": ("eigenvalues", "eigenvalues_altitude")}
 # Diagnostics that say how precisely something was located rather than where it is: they are
 # compared in magnitude only (within a factor of 10), never to 1e-9.
 MAGNITUDE_ONLY = ("special_points/precision",)
@@ -102,13 +104,18 @@ def _special_points(case: str, key: str, now: np.ndarray, golden: np.ndarray) ->
 
 
 def _on_the_stability_boundary(key: str, ref: Flat) -> np.ndarray | None:
-    """Rows of a stability flag whose golden spectrum has a real part zero within tolerance."""
+    """Rows of a stability flag whose golden spectrum (one of the spectra it depends on) has a real part zero
+    within tolerance."""
     group, _, name = key.rpartition("/")
-    spectrum = ref.get(f"{group}/{STABILITY_FLAGS[name]}") if name in STABILITY_FLAGS else None
-    if spectrum is None or spectrum.ndim != 2:
-        return None
-    real = spectrum.real
-    return (np.abs(real) <= _float_tolerance(real)).any(axis=1)
+    rows = None
+    for spectrum_name in STABILITY_FLAGS.get(name, ()):
+        spectrum = ref.get(f"{group}/{spectrum_name}")
+        if spectrum is None or spectrum.ndim != 2 or (rows is not None and spectrum.shape[0] != rows.shape[0]):
+            continue
+        real = spectrum.real
+        zero = (np.abs(real) <= _float_tolerance(real)).any(axis=1)
+        rows = zero if rows is None else rows | zero
+    return rows
 
 
 def _excuse_boundary_rows(key: str, now: np.ndarray, golden: np.ndarray, ref: Flat) -> np.ndarray:

@@ -98,6 +98,19 @@ def test_a_stability_flag_may_flip_only_where_a_golden_real_part_is_zero_within_
     assert {d.key for d in compare("c", elsewhere, golden)} == {"b/stable", "b/n_unstable"}
 
 
+def test_stable_fixed_density_only_may_flip_where_the_fixed_density_spectrum_is_on_the_boundary():
+    # stable_fixed_density_only = stable and not stable_altitude: a located Hopf row of the 8×8 spectrum
+    # flips it with `stable`, whatever the altitude spectrum says
+    eig = np.array([[-1e-17 + 0.05j, -1e-17 - 0.05j], [-0.01 + 0.05j, -0.01 - 0.05j]])
+    alt = np.array([[-1e-5 + 0.05j, -1e-5 - 0.05j, -0.2], [-0.01 + 0.05j, -0.01 - 0.05j, -0.2]])
+    golden = _flat(b__eigenvalues=eig, b__eigenvalues_altitude=alt,
+                   b__stable_fixed_density_only=np.array([False, False]))
+    at_hopf = dict(golden, **{"b/stable_fixed_density_only": np.array([True, False])})
+    assert not compare("c", at_hopf, golden)
+    elsewhere = dict(golden, **{"b/stable_fixed_density_only": np.array([False, True])})
+    assert {d.key for d in compare("c", elsewhere, golden)} == {"b/stable_fixed_density_only"}
+
+
 def test_the_checkout_folder_in_a_text_is_not_part_of_the_result(tmp_path):
     import h5py
 
