@@ -14,8 +14,10 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+import h5py
 import numpy as np
 
+from airship_cli import model
 from airship_cli.continuation import FOLD, ContinuationSettings, Problem, continue_both_directions
 from airship_cli.continuation.periodic import (
     CycleBranch,
@@ -25,9 +27,10 @@ from airship_cli.continuation.periodic import (
     continue_from_hopf,
     continue_from_trajectory,
 )
-from airship_cli.errors import ConvergenceError
+from airship_cli.errors import ConvergenceError, ScenarioError
 from airship_cli.maneuver.problem import ManeuverProblem
 from airship_cli.maneuver.result import ContinuationResult, SpecialPointRecord
+from airship_cli.model import equations as eq
 from airship_cli.results.records_curves import ManeuverCycles, OpenLoopEquilibria  # the records, re-exported here
 
 # outputs reported per cycle (extremes), SI; climb_rate = V sin γ is derived here
@@ -66,9 +69,6 @@ def _generic_problem(mp: ManeuverProblem) -> CycleProblem:
 
 
 def _airship_problem(mp: ManeuverProblem, controls: np.ndarray) -> CycleProblem:
-    from airship_cli import model
-    from airship_cli.model import equations as eq
-
     layout = mp.layout
     if layout.parameter_kind not in ("control", "density", "altitude"):
         raise ValueError(f"open-loop cycles need a control, the density or the altitude as the swept parameter; "
@@ -115,8 +115,6 @@ def _airship_problem(mp: ManeuverProblem, controls: np.ndarray) -> CycleProblem:
 
 def output_units(mp: ManeuverProblem, names: tuple[str, ...]) -> tuple[str, ...]:
     """SI units of the per-cycle outputs ``names``."""
-    from airship_cli import model
-
     units = dict(zip(model.OUTPUT_NAMES, model.OUTPUT_UNITS, strict=True)) | CYCLE_OUTPUT_UNITS
     return tuple(units.get(k, "") for k in names)
 
@@ -301,10 +299,6 @@ def read_flight_phase(path: str, run: str = "", phase: str = "", key: str = "cyc
                       source: str | None = None) -> FlightPhase:
     """The samples of ``phase`` (default: the last) of ``run`` (default: the only one) of the simulation
     file ``path``; a ScenarioError naming ``key`` (``source`` the scenario file) when there is none."""
-    import h5py
-
-    from airship_cli.errors import ScenarioError
-
     def fail(sub: str, message: str) -> ScenarioError:
         return ScenarioError(message, source=source, key=f"{key}.{sub}")
 
@@ -341,9 +335,6 @@ def flight_controls(mp: ManeuverProblem, flight: FlightPhase, key: str = "cycles
     """The flight phase's fixed controls (all 5, SI) and the parameter value they set; a ScenarioError
     naming ``key`` when the phase is not flown at fixed controls, when a control the scenario fixes or
     its density differs from the flight's, or when the parameter is not a control."""
-    from airship_cli import model
-    from airship_cli.errors import ScenarioError
-
     layout, where = mp.layout, f"{key}.from_flight"
     if layout is None or layout.parameter_kind != "control":
         raise ScenarioError("cycles from a flight need an airship scenario swept in a control (the flight sets "
@@ -383,8 +374,6 @@ def cycles_from_flight(mp: ManeuverProblem, flight: FlightPhase, name: str, sett
                        key: str = "cycles[0]") -> ManeuverCycles:
     """The branch of cycles through the cycle a settled flight phase lies on (its last revolution,
     corrected), at the phase's fixed controls, as a record (source ``flight:<file>:<run>:<phase>``)."""
-    from airship_cli import model
-
     controls, lam = flight_controls(mp, flight, key)
     cycles = cycles_from_trajectory(mp, controls, lam, flight.time, flight.states, settings, FLIGHT_CLOSURE_TOL)
     rows = np.repeat(controls.reshape(1, -1), len(cycles), axis=0)

@@ -12,6 +12,7 @@ from collections.abc import Iterator
 
 import numpy as np
 
+from airship_cli.continuation import Evaluator
 from airship_cli.maneuver.problem import ManeuverProblem
 
 CONDITION_LIMIT = 1e8
@@ -19,8 +20,6 @@ CONDITION_LIMIT = 1e8
 
 def steady_sensitivity(mp: ManeuverProblem, u0: np.ndarray, lam0: float) -> np.ndarray | None:
     """S (k × k) at the start point; None when f_x is singular (e.g. a neutral mode)."""
-    from airship_cli.continuation import Evaluator
-
     n = mp.problem.n_states
     jac = Evaluator(mp.problem).jacobian(np.append(np.asarray(u0, dtype=float), lam0))[:, :-1]
     fx, fp, gx, gp = jac[:n, :n], jac[:n, n:], jac[n:, :n], jac[n:, n:]

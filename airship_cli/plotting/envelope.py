@@ -9,6 +9,7 @@ from matplotlib.figure import Figure
 
 from airship_cli.errors import InputError
 from airship_cli.plotting import style
+from airship_cli.plotting.loci import loci_figure, turns
 
 _PANELS = (("max_turn_rate", "rad/s", "turn_rate", "fastest turn"),
            ("min_turn_radius", "m", "turn_radius", "tightest turn"))
@@ -27,8 +28,6 @@ def is_batch_summary(result: Any) -> bool:
 
 def summary_figure(summary: Any, title: str) -> tuple[str, Figure]:
     """("envelope", the turn envelope) when the sweep turns, else ("special_points", their loci)."""
-    from airship_cli.plotting.loci import loci_figure, turns
-
     keys = [str(k) for k in np.atleast_1d(summary.attrs.get("sweep_keys", []))]
     if not keys or "sweep_values" not in summary.tasks:
         raise InputError("the batch summary holds no sweep to plot")

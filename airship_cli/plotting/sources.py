@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import yaml
 
 from airship_cli.errors import InputError
 from airship_cli.plotting.style import axis_label, display_values
@@ -145,8 +146,6 @@ def _column(source: Source, name: str) -> tuple[str, np.ndarray, str, Any]:
 
 def gust_windows(result: Any) -> tuple[tuple[float, float], ...]:
     """(start, end) in s of every gust of a flight, read from the scenario text the result keeps."""
-    import yaml
-
     try:
         data = yaml.safe_load(getattr(result, "scenario_text", "") or "") or {}
         gusts = (data.get("disturbances") or {}).get("gusts") or []

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
+from airship_cli import model
 from airship_cli.units import DIMENSIONS, dimension_of
 
 
@@ -27,8 +28,6 @@ class AirshipNames:
 
 @lru_cache(maxsize=1)
 def airship_names() -> AirshipNames:
-    from airship_cli import model
-
     def table(names, units):
         return {n: dimension_of(u) for n, u in zip(names, units, strict=True)}
 
