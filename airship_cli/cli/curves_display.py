@@ -9,6 +9,28 @@ from airship_cli.cli.display import fmt, to_display
 _COEFFICIENT_LABELS = {"c": "c", "a": "a", "b": "b", "l2": "l2", "omega": "ω", "omega1": "ω1", "omega2": "ω2"}
 
 
+def coefficient_text(name: str, value: float, error: float | None = None) -> str:
+    """One defining quantity with what its estimated absolute ``error`` (``<name>_error``; None:
+    not estimated, e.g. an older file) leaves of it: the value (and the error when not 0) while
+    the error is at most half of it; "≈ v (error e: sign only)" while the error is below |v|;
+    "undetermined" once the error bar [v − e, v + e] contains 0 (in particular whenever the
+    recomputations with scaled difference steps disagree in sign)."""
+    label = _COEFFICIENT_LABELS.get(name, name)
+    if error is None or error == 0.0:
+        return f"{label} = {fmt(value)}"
+    if error <= 0.5 * abs(value):
+        return f"{label} = {fmt(value)} (error {error:.1g})"
+    if error < abs(value):
+        return f"{label} ≈ {value:.1g} (error {error:.1g}: sign only)"
+    return f"{label} undetermined ({value:.1g}, error {error:.1g})"
+
+
+def coefficient_texts(coefficients: dict[str, float]) -> list[str]:
+    """:func:`coefficient_text` of every quantity of a codimension-2 point, each with its error."""
+    return [coefficient_text(k, v, coefficients.get(f"{k}_error"))
+            for k, v in coefficients.items() if not k.endswith("_error")]
+
+
 def _at(curve, values) -> str:
     parts = []
     for name, unit, value in zip(curve.parameter_names, curve.parameter_units, values, strict=True):
@@ -27,7 +49,7 @@ def curve_summary_line(curve) -> str:
         ranges.append(f"{name} {fmt(float(lo))} to {fmt(float(hi))}" + ("" if label in ("-", "1", "") else f" {label}"))
     points = []
     for p in curve.special_points:
-        extra = ", ".join(f"{_COEFFICIENT_LABELS.get(k, k)} = {fmt(v)}" for k, v in p.coefficients.items())
+        extra = ", ".join(coefficient_texts(p.coefficients))
         what = p.kind if p.name == p.kind else f"{p.kind} {p.name}"
         points.append(f"{what} at ({_at(curve, p.parameters)})" + (f" [{extra}]" if extra else ""))
     neutral = int(np.count_nonzero(curve.neutral_saddle))

@@ -104,6 +104,9 @@ def _fields(*rows: tuple) -> tuple[Field, ...]:
     return tuple(Field(*row) for row in rows)
 
 
+_ERROR = ("estimated absolute error of {} (its change when the difference steps are scaled by 1/2 and 2; "
+          "0 with analytic derivatives)")
+
 _BUILTIN = (
     Kind("LP", "fold", "^", "#1f77b4", legend="fold (LP)", selectable=True, default_detect=True,
          ends_stability=True, counted=True),
@@ -118,14 +121,17 @@ _BUILTIN = (
     Kind("SAT", "saturation", "X", "#ff7f0e", legend="saturation", ends_feasibility=True, counted=True,
          named=True),
     Kind("USER", "event", "*", "#9467bd", legend="event", counted=True, named=True),
-    Kind("CP", "cusp", "P", "#1f77b4", records=_fields(("c", "1", "cusp coefficient")), level=LEVEL_CURVE),
+    Kind("CP", "cusp", "P", "#1f77b4",
+         records=_fields(("c", "1", "cusp coefficient"), ("c_error", "1", _ERROR.format("c"))), level=LEVEL_CURVE),
     Kind("BT", "Bogdanov–Takens", "D", "#2ca02c",
-         records=_fields(("a", "1", "normal-form coefficient a"), ("b", "1", "normal-form coefficient b")),
+         records=_fields(("a", "1", "normal-form coefficient a"), ("a_error", "1", _ERROR.format("a")),
+                         ("b", "1", "normal-form coefficient b"), ("b_error", "1", _ERROR.format("b"))),
          level=LEVEL_CURVE),
     Kind("ZH", "zero-Hopf", "h", "#9467bd", records=_fields(("omega", "rad/s", "ω of the Hopf pair")),
          level=LEVEL_CURVE),
     Kind("GH", "generalised Hopf", "*", "#e377c2",
-         records=_fields(("l2", "1", "second Lyapunov coefficient"), ("omega", "rad/s", "ω of the Hopf pair")),
+         records=_fields(("l2", "1", "second Lyapunov coefficient"), ("l2_error", "1", _ERROR.format("l2")),
+                         ("omega", "rad/s", "ω of the Hopf pair")),
          level=LEVEL_CURVE),
     Kind("HH", "double Hopf", "p", "#8c564b",
          records=_fields(("omega1", "rad/s", "ω of the first pair"), ("omega2", "rad/s", "ω of the second pair")),

@@ -4,8 +4,9 @@ Each curve group holds ``parameters`` (M, 2) with ``names``/``units`` attributes
 ``controls``, ``outputs`` (M, ·) with names and units, ``eigenvalues`` (M, n) complex, ``omega``
 (M,) rad/s (NaN off Hopf curves and on neutral-saddle stretches), ``neutral_saddle`` and
 ``special_mask`` (M,) booleans, and ``special_points``: ``kind``, ``name``, ``index`` (its row),
-``parameters`` (K, 2), ``converged`` and one float column per defining quantity (``c``, ``a``,
-``b``, ``l2``, ``omega``, ``omega1``, ``omega2``; NaN where a kind has none). Group attributes:
+``parameters`` (K, 2), ``converged`` and one float column per defining quantity the table of
+kinds declares for the codimension-2 kinds (``c``, ``a``, ``b``, ``l2`` with their estimated
+errors ``c_error`` …, ``omega``, ``omega1``, ``omega2``; NaN where a kind has none). Group attributes:
 ``kind`` (LP, H, SAT-<limit>), ``source`` (the point it was followed from), ``stop_reason``,
 ``message``, ``start_parameters`` (the source point's two parameters, SI). Writers take an open
 group: the result file writer calls :func:`write_curves` inside
@@ -17,6 +18,7 @@ from __future__ import annotations
 import h5py
 import numpy as np
 
+from airship_cli.continuation.kinds import LEVEL_CURVE, kinds
 from airship_cli.results.h5io import (
     dataset,
     read_named,
@@ -28,9 +30,15 @@ from airship_cli.results.h5io import (
 )
 from airship_cli.results.records_curves import CURVE_LAYOUT, CurvePoint, ManeuverCurve
 
-COEFFICIENTS = ("c", "a", "b", "l2", "omega", "omega1", "omega2")
-COEFFICIENT_UNITS = {"c": "1", "a": "1", "b": "1", "l2": "1", "omega": "rad/s", "omega1": "rad/s",
-                     "omega2": "rad/s"}
+
+def coefficient_units() -> dict[str, str]:
+    """The defining quantities the codimension-2 kinds record (``Kind.records`` of the table of
+    kinds), name → unit, each name once."""
+    out: dict[str, str] = {}
+    for row in kinds(LEVEL_CURVE):
+        for f in row.records:
+            out.setdefault(f.name, f.unit)
+    return out
 
 
 def write_curves(group: h5py.Group, curves: dict[str, ManeuverCurve]) -> None:
@@ -55,9 +63,9 @@ def _write_points(sp: h5py.Group, curve: ManeuverCurve) -> None:
     sp.create_dataset("converged", data=np.array([p.converged for p in points], dtype=bool))
     params = np.array([p.parameters for p in points], dtype=float).reshape(len(points), 2)
     write_named(sp, "parameters", params, curve.parameter_names, curve.parameter_units)
-    for key in COEFFICIENTS:
+    for key, unit in coefficient_units().items():
         values = [p.coefficients.get(key, np.nan) for p in points]
-        sp.create_dataset(key, data=np.array(values, dtype=float)).attrs["units"] = COEFFICIENT_UNITS[key]
+        sp.create_dataset(key, data=np.array(values, dtype=float)).attrs["units"] = unit
 
 
 def read_curves(group: h5py.Group) -> dict[str, ManeuverCurve]:
@@ -81,7 +89,7 @@ def _read_points(sp: h5py.Group) -> tuple[CurvePoint, ...]:
     names = text_list(dataset(sp, "name")[()])
     index, converged = dataset(sp, "index")[()], dataset(sp, "converged")[()]
     params = read_named(sp, "parameters")[0].reshape(count, 2)
-    coeff = {key: dataset(sp, key)[()] for key in COEFFICIENTS if key in sp}
+    coeff = {key: dataset(sp, key)[()] for key in coefficient_units() if key in sp}
     return tuple(CurvePoint(kinds[i], names[i], int(index[i]), (float(params[i, 0]), float(params[i, 1])),
                             bool(converged[i]), {k: float(v[i]) for k, v in coeff.items() if np.isfinite(v[i])})
                  for i in range(count))

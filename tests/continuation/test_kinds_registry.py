@@ -36,7 +36,7 @@ def test_the_builtin_rows_say_what_the_layers_read():
     assert [f.name for f in table.branch_fields()] == ["frequency", "period", "lyapunov"]   # the HDF5 columns
     assert {k.label for k in table.kinds(table.LEVEL_CURVE)} == {"CP", "BT", "ZH", "GH", "HH"}
     assert {k.label for k in table.kinds(table.LEVEL_CYCLE)} == {"LPC", "PD", "NS"}
-    assert table.kind("GH").field_names() == ("l2", "omega")
+    assert table.kind("GH").field_names() == ("l2", "l2_error", "omega")
 
 
 def test_an_unknown_label_gets_a_named_fallback_row():

@@ -185,23 +185,51 @@ def _point(system, sp: SpecialPoint, index: int, kind: str, coefficients: dict) 
                        converged=sp.converged, precision=sp.precision, coefficients=coefficients)
 
 
-def _forms(system, X: np.ndarray):
+ERROR_STEP_FACTORS = (0.5, 2.0)  # difference steps scaled by these estimate a coefficient's error
+
+
+def with_error(compute, system, X: np.ndarray, estimated: tuple[str, ...]) -> dict[str, float]:
+    """``compute(forms, state_forms)`` (a dict of coefficients) at X with the forms' own steps, and
+    for each name in ``estimated`` its estimated absolute error ``<name>_error``: the largest change
+    when every difference step is scaled by ½ and by 2 (0 with the problem's analytic derivatives;
+    inf when a recomputation is not finite). The coefficients themselves are those of factor 1."""
     forms = MultilinearForms(system.ev, X)
-    return forms, StateForms(forms, system.n)
+    values = compute(forms, StateForms(forms, system.n))
+    errors = dict.fromkeys(estimated, 0.0)
+    if not forms.exact:
+        for factor in ERROR_STEP_FACTORS:
+            scaled = MultilinearForms(system.ev, X, factor)
+            other = compute(scaled, StateForms(scaled, system.n))
+            for name in estimated:
+                change = abs(float(other[name]) - float(values[name]))
+                errors[name] = max(errors[name], change if math.isfinite(change) else math.inf)
+    out: dict[str, float] = {}
+    for name, value in values.items():
+        out[name] = float(value)
+        if name in errors:
+            out[f"{name}_error"] = errors[name]
+    return out
+
+
+def _bt_coefficients(system, X: np.ndarray, A: np.ndarray) -> dict[str, float]:
+    def compute(forms, state):
+        a, b = bogdanov_takens_coefficients(A, state)
+        return {"a": a, "b": b}
+    return with_error(compute, system, X, ("a", "b"))
 
 
 def _fold_point(system: FoldSystem, sp: SpecialPoint, index: int) -> Codim2Point | None:
     X = np.append(sp.unknowns, sp.parameter)
     J, _ = system.point(X)
-    forms, state = _forms(system, X)
     if sp.kind == "H":  # a pair of the state block on the axis at a fold: zero-Hopf
         return _point(system, sp, index, "ZH", {"omega": float(sp.frequency)})
     if sp.kind == "CP":
         q, p = system.null_vectors(X)
-        return _point(system, sp, index, "CP", {"c": cusp_coefficient(J[:, :system.N], q, p, forms)})
+        values = with_error(lambda forms, state: {"c": cusp_coefficient(J[:, :system.N], q, p, forms)},
+                            system, X, ("c",))
+        return _point(system, sp, index, "CP", values)
     if sp.kind == "BT":
-        a, b = bogdanov_takens_coefficients(J[:system.n, :system.n], state)
-        return _point(system, sp, index, "BT", {"a": a, "b": b})
+        return _point(system, sp, index, "BT", _bt_coefficients(system, X, J[:system.n, :system.n]))
     return _point(system, sp, index, sp.kind, {})
 
 
@@ -218,14 +246,14 @@ def _hopf_point(system: HopfSystem, sp: SpecialPoint, index: int) -> Codim2Point
     if sp.kind == "ZH":
         return _point(system, sp, index, "ZH", {"omega": math.sqrt(max(kappa, 0.0))})
     if sp.kind == "BT":
-        _, state = _forms(system, X)
-        a, b = bogdanov_takens_coefficients(A, state)
-        return _point(system, sp, index, "BT", {"a": a, "b": b})
+        return _point(system, sp, index, "BT", _bt_coefficients(system, X, A))
     if sp.kind == "GH":
-        _, state = _forms(system, X)
         sv = np.linalg.svd(A, compute_uv=False)
         if sv[-1] <= GH_SINGULAR_TOL * sv[0]:  # l1 changed sign through its pole at a ZH point
             return None
-        terms = hopf_terms(A, math.sqrt(kappa), state)
-        return _point(system, sp, index, "GH", {"l2": second_lyapunov(terms, state), "omega": terms.omega})
+
+        def compute(forms, state):
+            terms = hopf_terms(A, math.sqrt(kappa), state)
+            return {"l2": second_lyapunov(terms, state), "omega": terms.omega}
+        return _point(system, sp, index, "GH", with_error(compute, system, X, ("l2",)))
     return _point(system, sp, index, sp.kind, {})

@@ -5,7 +5,10 @@ split into real and imaginary parts (the form is complex multilinear), each real
 comes from k-th directional derivatives by polarisation, and each directional derivative from a
 central stencil of fourth-order accuracy, all stencil points in one batched call. The step of a
 k-th derivative is ε^(1/(k+4)) relative to the scale of each component (rounding and truncation
-errors balance near ε^(4/(k+4)): ~1e-9 relative for k = 3, ~1e-7 for k = 5).
+errors balance near ε^(4/(k+4)): ~1e-9 relative for k = 3, ~1e-7 for k = 5). ``step_factor``
+scales every step: a coefficient recomputed with factors ½ and 2 estimates its own difference
+error (:func:`.curve.with_error`), which for a model that is not smooth enough (terms only C¹,
+such as sin α·|sin α|) can exceed the coefficient itself.
 """
 
 from __future__ import annotations
@@ -36,9 +39,16 @@ def central_stencil(k: int, accuracy: int = _ACCURACY) -> tuple[np.ndarray, np.n
 class MultilinearForms:
     """D^k F[v1..vk] with respect to u at X (vectors of length N), analytic or by differences."""
 
-    def __init__(self, ev: TwoParameterEvaluator, X: np.ndarray) -> None:
-        self.ev, self.X = ev, np.asarray(X, dtype=float)
+    def __init__(self, ev: TwoParameterEvaluator, X: np.ndarray, step_factor: float = 1.0) -> None:
+        if not step_factor > 0.0:
+            raise ValueError(f"MultilinearForms: step_factor must be positive, got {step_factor!r}")
+        self.ev, self.X, self.step_factor = ev, np.asarray(X, dtype=float), float(step_factor)
         self.weight = np.abs(self.X[:ev.N]) + ev.scale[:ev.N]
+
+    @property
+    def exact(self) -> bool:
+        """The forms are the problem's analytic derivatives (no difference steps)."""
+        return self.ev.problem.derivative is not None
 
     def __call__(self, *vectors: np.ndarray) -> np.ndarray:
         exact = self.ev.derivative(self.X, vectors)
@@ -84,7 +94,7 @@ class MultilinearForms:
         offsets, weights = central_stencil(k)
         size = np.max(np.abs(D) / self.weight[:, None], axis=0)
         zero = size == 0.0
-        h = _EPS ** (1.0 / (k + _ACCURACY)) / np.where(zero, 1.0, size)
+        h = self.step_factor * _EPS ** (1.0 / (k + _ACCURACY)) / np.where(zero, 1.0, size)
         m = D.shape[1]
         cols = np.repeat(self.X[:, None], m * len(offsets), axis=1)
         steps = (offsets[:, None] * h[None, :]).reshape(-1)  # offset-major

@@ -20,7 +20,8 @@ class Codim2Point:
     HH (double Hopf), or an event's kind (``BOUND`` for a p1 bound, a user event's kind).
     ``index`` is its row in the curve arrays. ``coefficients`` holds its defining quantities:
     CP ``c`` (cusp normal-form coefficient), BT ``a``, ``b``, GH ``l2`` and ``omega``, ZH
-    ``omega``, HH ``omega1``, ``omega2``.
+    ``omega``, HH ``omega1``, ``omega2``; with ``c_error``, ``a_error``, ``b_error`` and
+    ``l2_error`` their estimated absolute errors (:func:`.curve.with_error`; 0 when exact).
     """
 
     kind: str
