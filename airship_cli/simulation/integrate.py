@@ -267,7 +267,7 @@ def integrate_phase(rhs, t0: float, y0: np.ndarray, conditions: tuple[EndConditi
     t, y = _joined(t_parts, y_parts)
     if timed and duration == min(timed):
         return PhaseRun(t, y, t_stop, y_a, f"time_s = {duration:g}", "ok", nfev)
-    waiting = ", ".join(labels) or "its end condition"
+    waiting = ", ".join(labels[:ends]) or "its end condition"   # the end conditions only, not the safety events
     cap = f"max_duration_s = {cap_s:g}" + (" (the default cap; set max_duration_s to fly longer)"
                                            if cap_is_default else "")
     return PhaseRun(t, y, t_stop, y_a, f"{cap} reached before {waiting}", "incomplete", nfev)

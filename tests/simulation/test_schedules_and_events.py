@@ -7,6 +7,7 @@ import pytest
 
 from airship_cli.model.atmosphere import density_from_altitude
 from airship_cli.resources import scenarios_dir
+from airship_cli.results.simulation_file import read_simulation, write_simulation
 from airship_cli.simulation import load_simulation, run_simulation
 from tests.simulation.conftest import STABLE_LEVEL, fly, sim_text
 
@@ -165,6 +166,22 @@ def test_the_default_duration_cap_is_named_when_it_stops_a_phase():
     assert run.status == "incomplete"
     assert "max_duration_s = 36000 (the default cap; set max_duration_s to fly longer) reached before " \
            "altitude_m = 30000" in run.message
+
+
+def test_a_phase_stopped_by_its_duration_cap_names_only_its_end_condition(tmp_path):
+    # the wall-clock guard, Ctrl-C and the model-domain bounds are safety events: none of them happened
+    phases = "- {name: wait, hold: {}, until: {altitude_m: 25000}, max_duration_s: 30}\n"
+    result, run = fly(sim_text(STABLE_LEVEL, phases))
+    expected = "max_duration_s = 30 reached before altitude_m = 25000"
+    phase = run.phases[0]
+    assert run.status == phase.status == "incomplete"
+    assert phase.end_reason == expected
+    assert not any("failed" in note or "interrupted" in note for note in phase.notes), phase.notes
+    assert run.message.count(expected) == 1
+    for word in ("failed", "wall-time", "interrupted", "domain"):
+        assert word not in run.message, run.message
+    stored = read_simulation(write_simulation(result, tmp_path / "cap.h5")).runs["t"].phases[0]
+    assert stored.end_reason == expected and stored.notes == phase.notes
 
 
 @pytest.mark.parametrize("rate, first", [(10.0, 0.3), (3.0, 500.0), (7.0, 100.0), (0.3, 100.0), (10.0, 0.7)])
