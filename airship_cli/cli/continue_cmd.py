@@ -65,6 +65,8 @@ def continue_command(
     from airship_cli.results.atomic import check_output
 
     console = out_console()
+    if output is not None:  # refused before the scenario is validated and its start searched
+        check_output(output, overwrite)
     loaded = api.load_scenario(scenario)
     target = output if output is not None else Path(f"{loaded.name}.h5")
     check_output(target, overwrite)

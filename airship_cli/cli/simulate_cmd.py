@@ -105,6 +105,8 @@ def simulate_command(
     from airship_cli.simulation import load_simulation, run_simulation
 
     console = out_console()
+    if output is not None:  # refused before the trims are computed, not after
+        check_output(output, overwrite)
     sim = load_simulation(scenario)
     target = output if output is not None else Path(f"{sim.name}.h5")
     check_output(target, overwrite)
