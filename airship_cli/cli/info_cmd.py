@@ -25,6 +25,6 @@ def info(
     if quiet:
         return
     if verbose:
-        typer.echo(f"installed in {Path(__file__).resolve().parents[1]}; scenarios in {scenarios_dir()}")
+        typer.echo(f"installed in {Path(__file__).resolve().parents[1]}")
     typer.echo("vehicles: " + (", ".join(shipped_vehicles()) or "(none)"))
-    typer.echo("scenarios: " + (", ".join(shipped_scenarios()) or "(none)"))
+    typer.echo(f"scenarios (in {scenarios_dir()}): " + (", ".join(shipped_scenarios()) or "(none)"))

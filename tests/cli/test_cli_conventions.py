@@ -62,3 +62,12 @@ def test_shell_completion_completes_command_names():
     code = "import sys; sys.argv[0] = 'airship'; from airship_cli.cli import main; main()"
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
     assert proc.stdout.split() == ["continue"], proc.stderr
+
+
+def test_info_says_where_the_shipped_scenarios_are():
+    from airship_cli.resources import scenarios_dir
+
+    res = runner.invoke(app, ["info"])
+    assert res.exit_code == 0
+    assert f"scenarios (in {scenarios_dir()}): " in res.output
+    assert (scenarios_dir() / "level_turn.yaml").is_file()
