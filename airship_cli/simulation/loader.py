@@ -7,6 +7,7 @@ the branch. Nothing here integrates or continues anything.
 
 from __future__ import annotations
 
+import difflib
 import math
 from pathlib import Path
 
@@ -98,7 +99,8 @@ class _Builder:
     def where(self, path: KeyPath) -> Where:
         return Where(self.doc.source, dotted(path), self.doc.line_of(path))
 
-    def quantity(self, path: KeyPath, key: str, known: dict[str, str], what: str):
+    def quantity(self, path: KeyPath, key: str, known: dict[str, str], what: str, extra: tuple[str, ...] = ()):
+        """``extra``: keys also accepted at ``path`` but handled by the caller (``time_s`` of an end)."""
         parsed = split_key(key, known)
         if parsed is not None:
             return parsed[0], parsed[1].to_si, known[parsed[0]]
@@ -106,8 +108,11 @@ class _Builder:
         if name in known:
             raise self.fail(path, f"'{key}' has no valid unit; write one of: "
                             f"{', '.join(allowed_keys(name, known[name]))}")
-        choices = ", ".join(allowed_keys(n, d)[0] for n, d in known.items())
-        raise self.fail(path, f"unknown {what} '{key}'; expected one of: {choices}")
+        choices = [*extra, *(allowed_keys(n, d)[0] for n, d in known.items())]
+        spellings = [*extra, *(k for n, d in known.items() for k in allowed_keys(n, d))]
+        close = difflib.get_close_matches(key, spellings, n=1)
+        hint = f"did you mean '{close[0]}'? " if close else ""
+        raise self.fail(path, f"unknown {what} '{key}'; {hint}expected one of: {', '.join(choices)}")
 
     # ------------------------------------------------------------------------------------------
 
@@ -316,7 +321,7 @@ class _Builder:
                 raise self.fail(path, f"time_s is the phase's duration: a positive number of seconds, at least "
                                 f"{schema.MIN_DURATION_S:g} and at most {MAX_DURATION_S:g}")
             return EndCondition(key, "time", float(value), display=float(value))
-        name, factor, _ = self.quantity(path, key, end_quantities(), "end condition")
+        name, factor, _ = self.quantity(path, key, end_quantities(), "end condition", extra=("time_s",))
         return EndCondition(key, name, float(value) * factor, direction, float(value))
 
     def schedule(self, path: KeyPath, spec: schema.ScheduleSpec) -> ScheduleRef:

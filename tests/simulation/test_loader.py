@@ -82,6 +82,19 @@ def test_bad_files_name_the_key_and_line(old, new, key, words):
     assert key.split(".")[-1].split("[")[0] in line or key.endswith("]") or key.startswith("phases[")
 
 
+def test_an_unknown_end_condition_lists_time_s_and_suggests_the_closest_key():
+    with pytest.raises(ScenarioError) as info:
+        load(BASE.replace("until: {time_s: 500}", "until: {time: 500}"))
+    err = info.value
+    assert err.key == "phases[0].until.time"
+    assert "did you mean 'time_s'?" in err.message
+    listed = err.message.split("expected one of: ")[1].split(", ")
+    assert "time_s" in listed and "altitude_m" in listed and "V_mps" in listed
+    with pytest.raises(ScenarioError) as info:
+        load(BASE.replace("until: {time_s: 500}", "until: {altitud_m: 500}"))
+    assert "did you mean 'altitude_m'?" in info.value.message
+
+
 def test_a_bad_referenced_scenario_is_reported_at_the_reference(tmp_path):
     bad = (scenarios_dir() / "straight_level.yaml").read_text().replace("free: [throttle, rudder, aileron]",
                                                                        "free: [throttle, rudder]")
