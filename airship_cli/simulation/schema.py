@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictInt
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, StrictBool, StrictInt
 
 MAX_DURATION_S = 1e7            # s: the longest phase (max_duration_s, time_s)
 DEFAULT_MAX_DURATION_S = 36_000.0
@@ -30,6 +30,17 @@ MIN_GUST_DURATION_S = 0.1
 MIN_TURBULENCE_STEP_S = 0.01
 WindComponent = Annotated[float, Field(ge=-MAX_WIND_MPS, le=MAX_WIND_MPS)]
 GustComponent = Annotated[float, Field(ge=-MAX_GUST_MPS, le=MAX_GUST_MPS)]
+
+
+def _three_components(value: Any) -> Any:
+    """A velocity is a list of 3 components: say so (pydantic would call a short list's last one missing)."""
+    if isinstance(value, list | tuple) and len(value) != 3:
+        raise ValueError(f"expected 3 components (north, east, down) in m/s, got {len(value)}: {list(value)}")
+    return value
+
+
+WindVelocity = Annotated[tuple[WindComponent, WindComponent, WindComponent], BeforeValidator(_three_components)]
+GustVelocity = Annotated[tuple[GustComponent, GustComponent, GustComponent], BeforeValidator(_three_components)]
 
 
 class _Strict(BaseModel):
@@ -112,13 +123,13 @@ class InitialSpec(_Strict):
 
 
 class WindSpec(_Strict):
-    velocity_mps: tuple[WindComponent, WindComponent, WindComponent]
+    velocity_mps: WindVelocity
 
 
 class GustSpec(_Strict):
     start_s: float = Field(ge=0)
     duration_s: float = Field(ge=MIN_GUST_DURATION_S, le=MAX_DURATION_S)
-    velocity_mps: tuple[GustComponent, GustComponent, GustComponent]
+    velocity_mps: GustVelocity
 
 
 class TurbulenceSpec(_Strict):

@@ -163,6 +163,22 @@ def test_extreme_disturbance_values_are_refused_with_their_bounds(extra, key, wo
     assert info.value.line is not None
 
 
+@pytest.mark.parametrize("extra, key, count", [
+    ("disturbances:\n  gusts: [{start_s: 300, duration_s: 20, velocity_mps: [0, 2]}]\n",
+     "disturbances.gusts[0].velocity_mps", 2),
+    ("disturbances:\n  gusts: [{start_s: 300, duration_s: 20, velocity_mps: [0, 2, 0, 1]}]\n",
+     "disturbances.gusts[0].velocity_mps", 4),
+    ("disturbances:\n  wind: {velocity_mps: [3]}\n", "disturbances.wind.velocity_mps", 1),
+])
+def test_a_velocity_with_the_wrong_number_of_components_asks_for_north_east_down(extra, key, count):
+    with pytest.raises(ScenarioError) as info:
+        load(BASE + extra)
+    err = info.value
+    assert err.key == key, err.describe()
+    assert f"expected 3 components (north, east, down) in m/s, got {count}" in err.message
+    assert err.line is not None and "velocity_mps" in (BASE + extra).splitlines()[err.line - 1]
+
+
 def test_disturbances_with_the_reference_rhs_are_refused_at_load_time():
     with pytest.raises(ScenarioError) as info:
         load(BASE + "integrator: {rhs: reference}\ndisturbances:\n  wind: {velocity_mps: [0, 2, 0]}\n")
