@@ -22,6 +22,12 @@ def _as_list(results: Any) -> list[Any]:
     return list(results) if isinstance(results, (list, tuple)) else [results]
 
 
+def _without_summaries(results: list[Any], labels: Sequence[str] | None) -> tuple[list[Any], list[str] | None]:
+    """The results that are not batch summaries, each with its label (a sweep overlaid on a curve)."""
+    keep = [i for i, r in enumerate(results) if not is_batch_summary(r)]
+    return [results[i] for i in keep], (None if labels is None else [labels[i] for i in keep])
+
+
 TITLE_NAMES = 3     # more files than this are counted in a title, not listed (the legend names them)
 
 
@@ -45,7 +51,7 @@ def default_figures(results: Any, labels: Sequence[str] | None = None,
     """
     results = _as_list(results)
     summaries = [r for r in results if is_batch_summary(r)]
-    results = [r for r in results if not is_batch_summary(r)]
+    results, labels = _without_summaries(results, labels)
     with plot_context():
         figures = {}
         for i, s in enumerate(summaries):
@@ -84,7 +90,7 @@ def quantity_figure(results: Any, x: str | None, y_list: Sequence[str], labels: 
     ``x`` defaults to the continuation parameter (branches) or time (runs). Unknown names raise
     :class:`~airship_cli.errors.InputError` listing the valid ones.
     """
-    results = [r for r in _as_list(results) if not is_batch_summary(r)]
+    results, labels = _without_summaries(_as_list(results), labels)
     if not y_list:
         raise InputError("name at least one quantity to plot", key="--y")
     with plot_context():

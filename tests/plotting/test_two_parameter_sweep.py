@@ -7,11 +7,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from typer.testing import CliRunner
 
 from airship_cli import api
 from airship_cli.batch import plan_batch, read_summary, run_batch
+from airship_cli.cli.app import _register_commands, app
 from airship_cli.plotting import default_figures
 from airship_cli.plotting.sweep_overlay import sweep_locus
+from airship_cli.results import write_result
+from airship_cli.results.hdf5_sim import read_any
 
 ROOT = Path(__file__).resolve().parents[2]
 DENSITIES = (0.08, 0.1, 0.12, 0.15, 0.18)
@@ -21,7 +25,8 @@ ON_CURVE_TOL = 1e-6
 
 
 @pytest.fixture(scope="module")
-def sweep_and_curve(tmp_path_factory):
+def sweep_files(tmp_path_factory):
+    """(summary.h5 of the density sweep, the continuation result with curves in density)."""
     folder = tmp_path_factory.mktemp("sweep")
     sweep = folder / "density_sweep.yaml"
     sweep.write_text(f"base: {ROOT / 'scenarios' / 'straight_level.yaml'}\n"
@@ -29,7 +34,13 @@ def sweep_and_curve(tmp_path_factory):
     report = run_batch(plan_batch([sweep]), folder / "out", workers=1, processes=False)
     assert all(o.status == "ok" for o in report.outcomes)
     result = api.run_continuation(api.load_scenario(ROOT / "scenarios" / "envelopes" / "straight_level_density.yaml"))
-    return read_summary(report.summary_path), result
+    return report.summary_path, result
+
+
+@pytest.fixture(scope="module")
+def sweep_and_curve(sweep_files):
+    summary_path, result = sweep_files
+    return read_summary(summary_path), result
 
 
 def test_sweep_hopf_points_lie_on_the_hopf_curve_in_density(sweep_and_curve):
@@ -57,3 +68,19 @@ def test_plot_of_a_result_with_curves_and_a_sweep_lays_the_sweep_over_the_curves
     (hopf_marks,) = [line for line in ax.get_lines() if line.get_label() == "sweep: H of each run"]
     assert len(hopf_marks.get_xdata()) == len(DENSITIES)
     assert "special_points" in figures  # the sweep's own figure is still drawn
+
+
+def test_plot_of_a_curve_file_and_a_sweep_file_writes_the_overlay(sweep_files, tmp_path):
+    """`airship plot curve.h5 sweep/summary.h5 -o fig/` (docs/scenarios.md): the two files' labels
+    follow their results, so the overlay is drawn instead of 'one label per result is needed'."""
+    summary_path, result = sweep_files
+    curve_file = tmp_path / "sld.h5"
+    write_result(result, curve_file)
+    _register_commands()
+    res = CliRunner().invoke(app, ["plot", str(curve_file), str(summary_path), "-o", str(tmp_path / "fig")])
+    assert res.exit_code == 0, res.output
+    assert (tmp_path / "fig" / "overlay_curves.png").stat().st_size > 0
+    assert "internal error" not in res.output
+    figures = default_figures([read_any(curve_file), read_any(summary_path)], ["sld", "summary"])
+    labels = [line.get_label() for line in figures["curves"].axes[0].get_lines()]
+    assert "sweep: H of each run" in labels
