@@ -19,8 +19,15 @@ def _split(values: list[str] | None) -> list[str]:
     return [part.strip() for value in values or [] for part in value.split(",") if part.strip()]
 
 
-def _format(fmt: str | None, output: Path | None) -> str:
-    suffix = output.suffix.lstrip(".").lower() if output is not None and not output.is_dir() else ""
+def _as_path(output: str | None) -> tuple[Path | None, bool]:
+    """(-o as a path, whether it names a folder): a trailing ``/`` means a folder, existing or not."""
+    if output is None:
+        return None, False
+    return Path(output), output.endswith(("/", os.sep)) or Path(output).is_dir()
+
+
+def _format(fmt: str | None, output: Path | None, is_folder: bool = False) -> str:
+    suffix = output.suffix.lstrip(".").lower() if output is not None and not is_folder else ""
     if fmt is not None and fmt.lower() not in FORMATS:
         raise InputError(f"unknown format '{fmt}'; use one of {', '.join(FORMATS)}", key="--format")
     if fmt and suffix in FORMATS and suffix != fmt.lower():
@@ -28,11 +35,11 @@ def _format(fmt: str | None, output: Path | None) -> str:
     return (fmt or (suffix if suffix in FORMATS else "png")).lower()
 
 
-def _one_target(output: Path | None, default_name: str, fmt: str) -> Path:
+def _one_target(output: Path | None, default_name: str, fmt: str, is_folder: bool = False) -> Path:
     if output is None:
         return Path(f"{default_name}.{fmt}")
-    if output.is_dir():
-        return output / f"{default_name}.{fmt}"
+    if is_folder:
+        return _create(output) / f"{default_name}.{fmt}"
     has_suffix = output.suffix.lstrip(".").lower() in FORMATS
     target = output if has_suffix else output.with_name(f"{output.name}.{fmt}")
     parent = target.parent if str(target.parent) else Path(".")
@@ -46,6 +53,11 @@ def _folder(output: Path | None, count: int) -> Path:
     if folder.suffix.lstrip(".").lower() in FORMATS or folder.is_file():
         raise InputError(f"-o must be a folder for the default set ({count} figures); choose one figure "
                          "with --figure or --y to write a single file", source=str(folder))
+    return _create(folder)
+
+
+def _create(folder: Path) -> Path:
+    """The folder -o names, made (with its parents) when it does not exist yet."""
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -68,7 +80,7 @@ def _check_targets(targets: list[Path], overwrite: bool) -> None:
 @report_errors
 def plot_command(
     results: Annotated[list[Path], typer.Argument(help="Result files of `continue`/`simulate`.")],
-    output: Annotated[Path | None, typer.Option(
+    output: Annotated[str | None, typer.Option(
         "-o", "--output", help="Folder for the default set (default: .), or file for one figure.")] = None,
     x: Annotated[str | None, typer.Option(
         "--x", help="Quantity on the x axis (default: the parameter, or time).")] = None,
@@ -95,7 +107,8 @@ def plot_command(
     if figure is not None and names:
         raise InputError("--figure chooses from the default set; it cannot be combined with --y",
                          key="--figure")
-    fmt = _format(fmt, output)
+    output, is_folder = _as_path(output)
+    fmt = _format(fmt, output, is_folder)
     loaded = [read_any(path) for path in results]
     for path, result in zip(results, loaded, strict=True):
         if not getattr(result, "complete", True):
@@ -107,7 +120,7 @@ def plot_command(
     if names:
         fig = quantity_figure(loaded, x, names, labels, select)
         xname = x or ("time" if hasattr(loaded[0], "runs") else "parameter")
-        jobs = [(fig, _one_target(output, f"{prefix}_{'-'.join(names)}_vs_{xname}", fmt))]
+        jobs = [(fig, _one_target(output, f"{prefix}_{'-'.join(names)}_vs_{xname}", fmt, is_folder))]
     else:
         figures = default_figures(loaded, labels, select)
         if not figures:
@@ -116,7 +129,7 @@ def plot_command(
             if figure not in figures:
                 raise InputError(f"unknown figure '{figure}'; this file gives: {', '.join(figures)}",
                                  key="--figure")
-            jobs = [(figures[figure], _one_target(output, f"{prefix}_{figure}", fmt))]
+            jobs = [(figures[figure], _one_target(output, f"{prefix}_{figure}", fmt, is_folder))]
         else:
             folder = _folder(output, len(figures))
             jobs = [(f, folder / f"{prefix}_{key}.{fmt}") for key, f in figures.items()]

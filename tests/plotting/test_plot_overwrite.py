@@ -107,3 +107,16 @@ def test_a_read_only_output_folder_is_exit_2_before_anything_is_written(result, 
     res = plot(runner, result, "-o", figs)
     assert res.exit_code == 2 and "not writable" in res.output and str(figs) in res.output, res.output
     assert os.listdir(figs) == []
+
+
+@pytest.mark.parametrize("args, name", [(("--figure", "states"), "turn_states.png"),
+                                        (("--y", "V"), "turn_V_vs_parameter.png")])
+def test_a_trailing_slash_on_minus_o_makes_the_folder_and_writes_into_it(result, runner, tmp_path, args, name):
+    target = tmp_path / "new" / "figs"          # neither folder exists yet
+    res = plot(runner, result, "-o", f"{target}/", *args)
+    assert res.exit_code == 0, res.output
+    assert sorted(p.name for p in target.iterdir()) == [name]
+    assert not (tmp_path / "new" / "figs.png").exists()
+    # without the slash, -o names the file (the suffix from --format)
+    res = plot(runner, result, "-o", tmp_path / "one", *args)
+    assert res.exit_code == 0 and (tmp_path / "one.png").is_file()
