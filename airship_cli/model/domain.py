@@ -35,6 +35,18 @@ _ANGLE_INDEX = (ALPHA, BETA, PHI, THETA)
 _CONTROL_DOMAIN = np.array([np.inf if c.domain is None else c.domain for c in CONTROLS])
 
 TRIM_DOMAIN_TEXT = f"V ≥ {MIN_AIRSPEED:g} m/s, |α|, |β|, |φ|, |θ| < {math.degrees(TRIM_ANGLE_LIMIT):g}°"
+# The flight-path angle of a trim is likewise inside ±90° (γ = ±90° is vertical flight, past it the
+# flight is reversed): a held value (a constraint) outside these open intervals, or V below MIN_AIRSPEED,
+# has no trim in the domain.
+TRIM_BOUNDED_ANGLES = (*DOMAIN_ANGLES, "gamma")
+
+
+def trim_value_in_domain(name: str, value: float) -> bool:
+    """Whether a trim can have state or output ``name`` at ``value`` (SI): V ≥ MIN_AIRSPEED, the angles
+    of TRIM_BOUNDED_ANGLES strictly inside ±TRIM_ANGLE_LIMIT, any other quantity any finite value."""
+    if name == "V":
+        return value >= MIN_AIRSPEED
+    return name not in TRIM_BOUNDED_ANGLES or abs(value) < TRIM_ANGLE_LIMIT
 
 
 def trim_in_domain(states, controls=None) -> bool:

@@ -8,6 +8,7 @@ from pathlib import Path
 from airship_cli.errors import ScenarioError, VehicleError
 from airship_cli.model import load_vehicle
 from airship_cli.model.atmosphere import MAX_ALTITUDE_M, MIN_ALTITUDE_M, density_from_altitude
+from airship_cli.model.domain import MIN_AIRSPEED, TRIM_ANGLE_LIMIT, trim_value_in_domain
 from airship_cli.model.names import N_CONTROLS
 from airship_cli.resources import shipped_vehicles, vehicles_dir
 from airship_cli.scenario.callables import CheckedFunction, load_callable
@@ -301,8 +302,22 @@ def _airship_constraints(spec: ScenarioSpec, names: AirshipNames, parameter: Par
             raise check.fail(path, f"'{quantity.name}' is constrained twice: as '{key}' and as the "
                              f"continuation parameter '{parameter.quantity.key}'")
         _once(keys, quantity, path, "constrained", check)
+        _check_in_domain(path, quantity, value, check)
         out[quantity.name] = Constraint(quantity, value * quantity.unit.to_si)
     return tuple(out.values())
+
+
+def _check_in_domain(path: KeyPath, quantity: Quantity, value: float, check: _Checker) -> None:
+    """A held value outside the model's domain (model/domain.py) has no trim: refuse it here, not after a
+    failed start search."""
+    if trim_value_in_domain(quantity.name, value * quantity.unit.to_si):
+        return
+    if quantity.name == "V":
+        bound = f"V ≥ {quantity.to_user(MIN_AIRSPEED):g} {quantity.unit.label}"
+    else:
+        bound = f"|{quantity.name}| < {quantity.to_user(TRIM_ANGLE_LIMIT):g} {quantity.unit.label}"
+    raise check.fail(path, f"{value:g} is outside the model's domain: a trim has {bound} "
+                     f"(model/domain.py); no trim holds this value")
 
 
 def _airship_free(spec: ScenarioSpec, names: AirshipNames, parameter: Parameter, n_constraints: int,

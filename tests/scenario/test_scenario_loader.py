@@ -100,6 +100,29 @@ def test_bad_scenarios_name_the_key(old, new, key, words):
     assert err.line is not None and err.line >= 1
 
 
+@pytest.mark.parametrize("held, key, bound", [
+    ("beta_deg: -95.0", "constraints.beta_deg", "|beta| < 90 deg"),
+    ("beta_deg: 90.0", "constraints.beta_deg", "|beta| < 90 deg"),
+    ("beta_rad: -1.6", "constraints.beta_rad", "|beta| < 1.5708 rad"),
+    ("beta_deg: -25.0, alpha_deg: 100", "constraints.alpha_deg", "|alpha| < 90 deg"),
+    ("beta_deg: -25.0, theta_deg: -91", "constraints.theta_deg", "|theta| < 90 deg"),
+    ("beta_deg: -25.0, V_mps: 0.2", "constraints.V_mps", "V ≥ 0.5 m/s"),
+])
+def test_a_constraint_outside_the_model_domain_is_refused_at_validation(held, key, bound):
+    err = error_of(LEVEL.replace("beta_deg: -25.0", held))
+    assert err.key == key, err
+    assert "outside the model's domain" in err.message and bound in err.message, err.message
+    assert err.line == 10
+    gamma = error_of(LEVEL.replace("gamma_deg: 0.0", "gamma_deg: 90.0"))
+    assert gamma.key == "constraints.gamma_deg" and "|gamma| < 90 deg" in gamma.message
+
+
+def test_a_constraint_just_inside_the_model_domain_is_accepted():
+    s = load(LEVEL.replace("gamma_deg: 0.0", "gamma_deg: -89.9").replace("beta_deg: -25.0", "beta_deg: 89.9"))
+    values = {c.quantity.name: c.value for c in s.constraints}
+    assert values["beta"] == pytest.approx(math.radians(89.9)) and values["gamma"] == pytest.approx(math.radians(-89.9))
+
+
 def test_more_than_m_minus_one_freed_controls_is_refused():
     text = LEVEL.replace("controls: {tilt_deg: 0.0}", "controls: {}").replace(
         "parameter: elevator_deg\n  start: 1.3\n  range: [-2.0, 25.0]",
