@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from airship_cli.plotting.envelope import _swept_name
+from airship_cli.plotting.sweep_series import swept_name
 
 
 @dataclass(frozen=True)
@@ -39,7 +39,7 @@ def matches(summary: Any, curve) -> bool:
     if not keys or "sweep_values" not in summary.tasks:
         return False
     names = {str(n) for n in np.atleast_1d(summary.tasks.get("parameter_name", [])) if str(n)}
-    return _swept_name(keys[0]) == curve.parameter_names[1].removesuffix("_target") and \
+    return swept_name(keys[0]) == curve.parameter_names[1].removesuffix("_target") and \
         names == {curve.parameter_names[0]}
 
 
