@@ -120,6 +120,7 @@ def test_curve_records_round_trip_through_hdf5(tmp_path):
     assert [(p.kind, p.name, p.index, p.parameters, p.coefficients) for p in back.special_points] == \
         [(p.kind, p.name, p.index, p.parameters, p.coefficients) for p in curve.special_points]
     assert "GH" in [p.kind for p in back.special_points]
+    assert all(p.coefficients["l2_error"] > 0.0 for p in back.special_points if p.kind == "GH")  # by differences
 
 
 LEVEL_TURN = ROOT / "scenarios" / "level_turn.yaml"
