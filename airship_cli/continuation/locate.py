@@ -149,6 +149,8 @@ class Locator:
         iterates = []
         for _ in range(st.newton_max_iter + 4):
             f = ev.f(X)
+            if not np.isfinite(f).all():   # the iterate left the model's domain: this trial failed
+                break
             g[:N] = f
             g[N] = float(c @ X) - level
             J = ev.jacobian(X, f)
@@ -172,8 +174,9 @@ class Locator:
         of [F; cᵀX − level] and [J; cᵀ], or None when even that is above the tolerance."""
         ratios = [residual_ratio(np.append(f, float(c @ X) - level), np.vstack([J, c]), X, self.ev.scale)
                   for X, f, J in iterates]
-        k = int(np.argmin(ratios))
-        if ratios[k] > self.st.newton_tol:
+        finite = [r if math.isfinite(r) else math.inf for r in ratios]   # NaN (a non-finite J) never wins
+        k = int(np.argmin(finite)) if finite else 0
+        if not finite or not finite[k] <= self.st.newton_tol:
             return None
         X, _, J = iterates[k]
         return X, J, self._plane_tangent(J, c)

@@ -268,7 +268,10 @@ def _compiled_residual(spec: TrimSpec, two: bool):
 
     def residual(u: np.ndarray, lam: Any, mu: Any = 0.0) -> np.ndarray:
         if u.ndim == 1 and u.dtype == float_ and isinstance(lam, float) and isinstance(mu, float):
-            return point(pv, base, slots, rows, u, lam, mu)
+            try:
+                return point(pv, base, slots, rows, u, lam, mu)
+            except ZeroDivisionError:   # out of the model's domain (V = 0, cos θ = 0, ...): a failed trial
+                return np.full(N, np.nan)
         trailing = u.shape[1:]
         u2 = u.reshape(N, -1)
         dtype = float_ if np.result_type(u, lam, mu, float) == float_ else np.dtype(complex)
@@ -278,7 +281,10 @@ def _compiled_residual(spec: TrimSpec, two: bool):
         if two:
             P[N + 1] = np.reshape(mu, -1)
         out = np.empty((N, u2.shape[1]), dtype=dtype)
-        columns(pv, base, slots, rows, P, out)
+        try:
+            columns(pv, base, slots, rows, P, out)
+        except ZeroDivisionError:
+            _columns_in_domain(lambda Pj, oj: columns(pv, base, slots, rows, Pj, oj), P, out)
         return out.reshape((N,) + trailing)
 
     return residual
@@ -291,9 +297,24 @@ def _compiled_jacobian(spec: TrimSpec):
     M = slots.size
 
     def jacobian(u: np.ndarray, lam: float) -> np.ndarray:
-        return jac(pv, base, slots, rows, np.asarray(u, dtype=float), float(lam), 0.0, M)
+        try:
+            return jac(pv, base, slots, rows, np.asarray(u, dtype=float), float(lam), 0.0, M)
+        except ZeroDivisionError:   # out of the model's domain: NaN, which the engine takes as a failed trial
+            return np.full((M - 1, M), np.nan)
 
     return jacobian
+
+
+def _columns_in_domain(kernel, P: np.ndarray, out: np.ndarray) -> None:
+    """``kernel(P, out)`` column by column where a column of ``P`` left the model's domain (a
+    division by zero in the compiled kernel): NaN in the columns that did, the values in the others."""
+    for j in range(P.shape[1]):
+        column = np.empty((out.shape[0], 1), dtype=out.dtype)
+        try:
+            kernel(np.ascontiguousarray(P[:, j:j + 1]), column)
+            out[:, j] = column[:, 0]
+        except ZeroDivisionError:
+            out[:, j] = np.nan
 
 
 def _numpy_residual(layout: AirshipLayout, second: SecondSlot | None = None):
@@ -326,7 +347,10 @@ def _numpy_residual(layout: AirshipLayout, second: SecondSlot | None = None):
         elif kind2 in ("density", "altitude"):
             X[-1] = mu if kind2 == "density" else density_from_altitude(mu)
         out = np.empty((n + len(rows), k), dtype=X.dtype)
-        eq.derivative_columns(pv, X, out[:n])
+        try:
+            eq.derivative_columns(pv, X, out[:n])
+        except ZeroDivisionError:   # out of the model's domain: NaN in those columns (failed trials)
+            _columns_in_domain(lambda Xj, oj: eq.derivative_columns(pv, Xj, oj), X, out[:n])
         x, controls, density = X[:n], X[n:n + eq.N_CONTROLS], X[-1]
         for i, row in enumerate(rows):
             target = lam if row.swept else (mu if i == target_row else row.target)
