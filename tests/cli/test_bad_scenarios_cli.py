@@ -40,9 +40,10 @@ def test_bad_scenario_exit_code_and_key(tmp_path, old, new, key, command):
 
 
 def test_unreachable_start_is_a_failed_run_naming_the_best_residual(tmp_path):
-    # beta = -150 deg (tail first) cannot be trimmed with any control: no starting trim exists
-    # (beta = -80 deg was used before the recalibration of issue 6 found a trim, with delta_a = -52 deg)
-    text = BASE.replace("beta_deg: -25.0", "beta_deg: -150.0")
+    # a 60 deg climb is inside the model's domain (|gamma| < 90 deg, so valid input) but no control
+    # setting trims it: no starting trim exists (beta = -150 deg, used before, is now refused at
+    # validation as outside the domain; beta = -80 deg was used before issue 6's recalibration found a trim)
+    text = BASE.replace("gamma_deg: 0.0", "gamma_deg: 60.0")
     path = tmp_path / "s.yaml"
     path.write_text(text)
     res = runner.invoke(app, ["continue", str(path), "-o", str(tmp_path / "o.h5")])
