@@ -25,7 +25,7 @@ rows:
   quantity: p_degps
   role: held_out
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: level_hopf
@@ -82,7 +82,7 @@ rows:
   role: held_out
   paper: 1.0657
   ours: 0.783455365
-  tolerance: 0.03441785560348197
+  tolerance: 0.03441785560348086
   met: false
 - item: turn_hopf
   quantity: V_mps
@@ -166,7 +166,7 @@ rows:
   role: held_out
   paper: 5.4214
   ours: 5.069029477
-  tolerance: 0.19478300723326544
+  tolerance: 0.19478300723327385
   met: false
 - item: climb_hopf
   quantity: V_mps
@@ -193,7 +193,7 @@ rows:
   quantity: p_degps
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.01
   met: true
 - item: climb_hopf
@@ -207,7 +207,7 @@ rows:
   quantity: r_degps
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.01
   met: true
 - item: climb_hopf
@@ -249,14 +249,14 @@ rows:
   quantity: aileron_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: climb_hopf
   quantity: rudder_deg
   role: calibration
   paper: 0.0
-  ours: 0.0
+  ours: -0.0
   tolerance: 0.5
   met: true
 - item: climb_hopf
@@ -389,7 +389,7 @@ rows:
   quantity: p_degps
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.01
   met: true
 - item: level_cruise
@@ -410,7 +410,7 @@ rows:
   quantity: phi_deg
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.5
   met: true
 - item: level_cruise
@@ -438,7 +438,7 @@ rows:
   quantity: rudder_deg
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.5
   met: true
 - item: level_cruise
@@ -494,7 +494,7 @@ rows:
   quantity: phi_deg
   role: calibration
   paper: 0.0
-  ours: -0.0
+  ours: 0.0
   tolerance: 0.5
   met: true
 - item: turn_tight
@@ -669,7 +669,7 @@ rows:
   quantity: turn_radius_m
   role: held_out
   paper: 740.0
-  ours: 728.642358163
+  ours: 728.642266467
   tolerance: 37.0
   met: true
 - item: simulated_turn_radius
@@ -683,6 +683,6 @@ rows:
   quantity: lateral_excursion_m (max)
   role: held_out
   paper: 5000.0
-  ours: 2988.953089528
+  ours: 2988.952887013
   tolerance: 0.0
   met: true
