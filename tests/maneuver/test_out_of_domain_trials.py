@@ -5,7 +5,6 @@ points instead of crashing (it raised at maneuver/problem.py's compiled residual
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
