@@ -121,6 +121,7 @@ _BUILTIN = (
     Kind("SAT", "saturation", "X", "#ff7f0e", legend="saturation", ends_feasibility=True, counted=True,
          named=True),
     Kind("USER", "event", "*", "#9467bd", legend="event", counted=True, named=True),
+    Kind("DOMAIN", "edge of the domain", "s", "#7f7f7f", legend="edge of the model's domain"),
     Kind("CP", "cusp", "P", "#1f77b4",
          records=_fields(("c", "1", "cusp coefficient"), ("c_error", "1", _ERROR.format("c"))), level=LEVEL_CURVE),
     Kind("BT", "Bogdanov–Takens", "D", "#2ca02c",

@@ -19,6 +19,7 @@ from airship_cli.continuation.problem import FD_CENTRAL_STEP
 from airship_cli.maneuver.constraints import SMOOTH_GAPS, Gap, output_gap
 from airship_cli.model import equations as eq
 from airship_cli.model.atmosphere import density_from_altitude
+from airship_cli.model.domain import trim_margin
 from airship_cli.model.outputs import outputs as model_outputs
 from airship_cli.scenario import AirshipSystem, GenericSystem, Scenario
 from airship_cli.scenario.callables import ModelFunctionError, failure_text, where_text
@@ -394,8 +395,18 @@ def _airship_problem(scenario: Scenario) -> ManeuverProblem:
     return ManeuverProblem(problem=problem, scenario=scenario, layout=layout, events=events)
 
 
+DOMAIN_EVENT = "model_domain"
+
+
+def domain_event() -> Event:
+    """The terminal event at the edge of the model's domain (model/domain.trim_margin: V = 0.5 m/s or an angle
+    at 90°): a branch ends there, and does not go on through roots that are no flight (V ≈ 0)."""
+    return Event(name=DOMAIN_EVENT, function=lambda u, lam: trim_margin(u), kind="DOMAIN", stop=True)
+
+
 def _limit_events_airship(scenario: Scenario, layout: AirshipLayout):
-    """Saturation events for limits on freed controls, states and outputs (not fixed controls)."""
+    """Saturation events for limits on freed controls, states and outputs (not fixed controls), and the
+    terminal event at the edge of the model's domain (last: the saturations keep their order)."""
     states, outputs_ = model.STATE_NAMES, model.OUTPUT_NAMES
     for limit in scenario.limits:
         name = limit.quantity.name
@@ -413,6 +424,7 @@ def _limit_events_airship(scenario: Scenario, layout: AirshipLayout):
                 return float(model_outputs(x, c, rho, layout.vehicle)[i])
 
             yield from _bound_events(limit, value, scenario.stop_at)
+    yield domain_event()
 
 
 # outputs whose limits make saturation events (smooth along a branch)

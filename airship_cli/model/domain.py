@@ -62,6 +62,16 @@ def trim_in_domain(states, controls=None) -> bool:
     return bool(np.all(np.isfinite(u)) and np.all(np.abs(u) <= _CONTROL_DOMAIN))
 
 
+def trim_margin(states) -> float:
+    """How far the 8 states lie inside the trim domain: min(V − MIN_AIRSPEED [m/s], TRIM_ANGLE_LIMIT − |angle| [rad]
+    for α, β, φ, θ); positive inside, zero on its edge (a terminal event of the branches: beyond it the
+    equations still have roots, such as V ≈ 0 with a rudder at −245°, but no flight)."""
+    margin = float(states[V]) - MIN_AIRSPEED
+    for i in _ANGLE_INDEX:
+        margin = min(margin, TRIM_ANGLE_LIMIT - abs(float(states[i])))
+    return margin
+
+
 def trim_box(names) -> tuple[np.ndarray, np.ndarray]:
     """(lower, upper) bounds of unknowns named ``names``: V ≥ MIN_AIRSPEED, the angles within
     ±TRIM_ANGLE_LIMIT, everything else free."""
