@@ -80,8 +80,5 @@ def findings_lost(cmp, alt, paper: dict) -> str:
 
 
 def findings_gained(cmp, alt, paper: dict) -> str:
-    findings = set(paper["findings"]) - set(FLIGHT_ITEMS)
-    met_default = {(r.item, r.quantity) for r in cmp.rows if r.met}
-    gained = [f"{r.item} ({r.quantity})" for r in alt.rows
-              if r.item in findings and r.met and (r.item, r.quantity) not in met_default]
-    return "; ".join(gained) if gained else "none"
+    """The findings' rows the alternative meets and the default does not: the lost ones, seen from the other side."""
+    return findings_lost(alt, cmp, paper)

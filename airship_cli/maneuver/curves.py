@@ -34,7 +34,7 @@ from airship_cli.maneuver.problem import (
     two_parameter_residual,
 )
 from airship_cli.maneuver.result import ContinuationResult, SpecialPointRecord
-from airship_cli.model import equations as eq
+from airship_cli.model import trim_equations as te
 from airship_cli.model.atmosphere import altitude_from_density, density_from_altitude
 from airship_cli.model.outputs import outputs as model_outputs
 from airship_cli.results.records_curves import CurvePoint, ManeuverCurve  # the records, re-exported here
@@ -150,11 +150,11 @@ def _complex_step(residual):
 
 def _compiled_jacobians(spec: TrimSpec):
     """(jacobian, value_and_jacobian) of the compiled trim equations: per point one call of
-    ``eq.trim_jacobian`` (complex steps inside the kernel, the numbers of :func:`_complex_step`),
-    the value by ``eq.trim_point``."""
+    ``te.trim_jacobian`` (complex steps inside the kernel, the numbers of :func:`_complex_step`),
+    the value by ``te.trim_point``."""
     pv, base, slots, rows = spec.pv, spec.base, spec.slots, spec.rows
     M = slots.size
-    point, jac = eq.trim_point, eq.trim_jacobian
+    point, jac = te.trim_point, te.trim_jacobian
 
     def jacobian(u, p1, p2):
         if np.ndim(u) == 1:

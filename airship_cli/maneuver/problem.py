@@ -18,6 +18,7 @@ from airship_cli.continuation import Event, Problem
 from airship_cli.continuation.problem import FD_CENTRAL_STEP
 from airship_cli.maneuver.constraints import SMOOTH_GAPS, Gap, output_gap
 from airship_cli.model import equations as eq
+from airship_cli.model import trim_equations as te
 from airship_cli.model.atmosphere import density_from_altitude
 from airship_cli.model.domain import trim_margin
 from airship_cli.model.outputs import outputs as model_outputs
@@ -207,8 +208,8 @@ def two_parameter_residual(layout: AirshipLayout, second: SecondSlot):
 
 
 # the constraint rows the compiled trim equations know (model.equations.constraint_gap)
-_ROW_KINDS = {"gamma": eq.ROW_GAMMA, "mu": eq.ROW_MU, "turn_rate": eq.ROW_TURN_RATE,
-              "turn_radius": eq.ROW_TURN_RADIUS, "thrust": eq.ROW_THRUST, "power": eq.ROW_POWER}
+_ROW_KINDS = {"gamma": te.ROW_GAMMA, "mu": te.ROW_MU, "turn_rate": te.ROW_TURN_RATE,
+              "turn_radius": te.ROW_TURN_RADIUS, "thrust": te.ROW_THRUST, "power": te.ROW_POWER}
 
 
 @dataclass(frozen=True)
@@ -243,7 +244,7 @@ def trim_spec(layout: AirshipLayout, second: SecondSlot | None = None) -> TrimSp
         slots.append(_parameter_slot(layout, second.kind, second.index))
     if None in slots:
         return None
-    rows = np.array([[eq.ROW_STATE if row.state_index is not None else _ROW_KINDS[row.name] for row in layout.rows],
+    rows = np.array([[te.ROW_STATE if row.state_index is not None else _ROW_KINDS[row.name] for row in layout.rows],
                      [row.state_index or 0 for row in layout.rows]], dtype=np.int64).reshape(2, -1)
     base = np.zeros(eq.N_INPUTS + len(layout.rows))
     base[eq.N_STATES:eq.N_STATES + eq.N_CONTROLS] = layout.base_controls
@@ -260,9 +261,9 @@ def _airship_residual(layout: AirshipLayout, second: SecondSlot | None = None):
 
 
 def _compiled_residual(spec: TrimSpec, two: bool):
-    """The residual by one call of ``eq.trim_point`` (one real point) or ``eq.trim_columns``."""
+    """The residual by one call of ``te.trim_point`` (one real point) or ``te.trim_columns``."""
     pv, base, slots, rows = spec.pv, spec.base, spec.slots, spec.rows
-    point, columns = eq.trim_point, eq.trim_columns
+    point, columns = te.trim_point, te.trim_columns
     M = slots.size
     N = M - 1 - two
     float_ = np.dtype(float)
@@ -292,9 +293,9 @@ def _compiled_residual(spec: TrimSpec, two: bool):
 
 
 def _compiled_jacobian(spec: TrimSpec):
-    """[∂F/∂u | ∂F/∂λ] at one point by ``eq.trim_jacobian`` (complex step inside the kernel)."""
+    """[∂F/∂u | ∂F/∂λ] at one point by ``te.trim_jacobian`` (complex step inside the kernel)."""
     pv, base, slots, rows = spec.pv, spec.base, spec.slots, spec.rows
-    jac = eq.trim_jacobian
+    jac = te.trim_jacobian
     M = slots.size
 
     def jacobian(u: np.ndarray, lam: float) -> np.ndarray:

@@ -16,8 +16,8 @@ import numpy as np
 from numba import njit
 
 from airship_cli.model import names
+from airship_cli.model.cache_key import key_on_sources
 from airship_cli.model.names import N_CONTROLS
-from airship_cli.simulation.cache_key import key_on_sources
 from airship_cli.simulation.trims import Schedule
 
 # the axis of a law (the first entry of its packed vector)

@@ -19,9 +19,9 @@ from numba import njit
 from airship_cli.model import atmosphere, names, state_derivative_12
 from airship_cli.model import equations as eq
 from airship_cli.model.atmosphere import isa_density
+from airship_cli.model.cache_key import key_on_sources
 from airship_cli.model.names import AILERON, ELEVATOR, RUDDER, THROTTLE, TILT, Z_E
 from airship_cli.simulation import controls
-from airship_cli.simulation.cache_key import key_on_sources
 from airship_cli.simulation.controls import law_controls
 
 _density = atmosphere.compiled()[0]
