@@ -1,8 +1,9 @@
-"""The on-disk cache key of the simulator's compiled kernels.
+"""The on-disk cache key of compiled kernels that compile in code of other files.
 
 numba keys a function's cache on the time stamp of its own file only (its documented limitation), but
-the simulator's kernels compile in code of other files: the equations, the atmosphere, the names table
-(``N_CONTROLS``), the control law. Their stamps join the key, so that editing an equation recompiles
+the trim kernels (model/trim_equations.py) and the simulator's kernels compile in code of other files:
+the equations, the atmosphere, the names table (``N_CONTROLS``), the control law. Their stamps join the
+key, so that editing an equation recompiles
 the kernel instead of loading a stale copy."""
 
 from __future__ import annotations
