@@ -117,7 +117,7 @@ def _fly_phase(sim: Simulation, phase: PhaseSpec, flight: _Flight, stop: threadi
                           max_step, law, vehicle, first_sample=flight.next_sample,
                           cap_is_default=phase.max_duration_default, stop=stop)
     next_sample = round(float(run.t[-1]) / dt) + 1 if run.t.size else flight.next_sample
-    columns = sampled_columns(run, rhs, raw, law, vehicle, sim.disturbances, flight.airspeed0)
+    columns = sampled_columns(run, raw, law, vehicle, sim.disturbances, flight.airspeed0)
     metrics, notes = phase_metrics(run.t, run.y, flight.y, run.y_end, flight.t, run.t_end, phase.settle_s,
                                    phase.kind, trim, schedule)
     notes += saturation_notes(columns.control_names, columns.saturated) + limit_notes(vehicle, run.y)
