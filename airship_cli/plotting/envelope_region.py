@@ -13,8 +13,11 @@ good and are not used. Where an edge curve's trims break one of the scenario's l
 own saturation: e.g. |β| ≤ 30° past a corner in β) the region ends: limits without a curve of their
 own still bound it, conservatively: such columns are kept apart as ``unresolved`` (the curves do not
 tell where inside them the limit is met), unless the broken limit is on the second parameter itself
-(β for a curve in ``beta_target``): that column is infeasible throughout. Pure data (SI):
-the figure code draws it.
+(β for a curve in ``beta_target``), or has a saturation curve of its own that ran from edge to edge
+of the plane (every stop a range end or a ``stop_at`` event) and does not reach that column: the limit's
+boundary does not cross the column, so the column is infeasible throughout. The good side of a
+saturation curve is where its own limit holds on the branch (not every limit: next to a throttle
+saturation the rudder may be saturated on both sides). Pure data (SI): the figure code draws it.
 """
 
 from __future__ import annotations
@@ -91,9 +94,9 @@ def _piece_through(curve, p2_0: float):
     return None
 
 
-def _good_side(curve, c0: float, parameter: np.ndarray, stable: np.ndarray, feasible: np.ndarray) -> int:
-    """ABOVE, BELOW or 0 from the branch's status on either side of the crossing p1 = c0."""
-    status = feasible if curve.kind.startswith("SAT") else stable
+def _good_side(curve, c0: float, parameter: np.ndarray, status: np.ndarray) -> int:
+    """ABOVE, BELOW or 0 from the branch's ``status`` (stable, or its own limit holds) on either side of
+    the crossing p1 = c0."""
     span = float(np.ptp(parameter)) or 1.0
     order = np.argsort(parameter)
     p, s = parameter[order], status[order]
@@ -112,10 +115,16 @@ def _good_side(curve, c0: float, parameter: np.ndarray, stable: np.ndarray, feas
     return ABOVE if side_hi else BELOW
 
 
-def curve_feasibility(curve, limits, only: str | None = None) -> np.ndarray:
+def saturated_quantity(curve) -> str | None:
+    """The quantity a saturation curve holds at its limit (``SAT-rudder_min`` -> ``rudder``), else None."""
+    return curve.kind.removeprefix("SAT-").rsplit("_", 1)[0] if curve.kind.startswith("SAT-") else None
+
+
+def curve_feasibility(curve, limits, only: str | None = None, own: str | None = None) -> np.ndarray:
     """(M,) True where every limit (``Limit`` of the scenario) but the curve's own saturation holds
-    (``only``: just the limits on that quantity)."""
-    own = curve.kind.removeprefix("SAT-").rsplit("_", 1)[0] if curve.kind.startswith("SAT-") else None
+    (``only``: just the limits on that quantity; ``own``: the quantity left out, default the curve's
+    saturated one). Works on anything with states, controls and outputs and their names (a branch too)."""
+    own = saturated_quantity(curve) if own is None else own
     ok = np.ones(len(curve), dtype=bool)
     for limit in limits:
         name = limit.quantity.name
@@ -129,7 +138,45 @@ def curve_feasibility(curve, limits, only: str | None = None) -> np.ndarray:
     return ok
 
 
-def _bound(curve, branch, p2_0: float, limits) -> Bound | None:
+def _branch_status(curve, branch, limits) -> np.ndarray:
+    """Stable (LP, H curves), or the curve's own limit holds (SAT curves; the branch's feasibility
+    when the scenario's limits are not known)."""
+    own = saturated_quantity(curve)
+    if own is None:
+        return np.asarray(branch.stable, dtype=bool)
+    if not any(limit.quantity.name == own for limit in limits):
+        return np.asarray(branch.feasible, dtype=bool)
+    return curve_feasibility(branch, limits, only=own, own="")
+
+
+COMPLETE_ENDS = {"parameter_min", "parameter_max", "event", "closed_branch"}
+
+
+def _decided_spans(curves) -> dict[str, tuple[float, float]]:
+    """The quantities whose saturation curve ran from edge to edge of the plane, with its span in p2."""
+    out = {}
+    for curve in curves:
+        own = saturated_quantity(curve)
+        ends = {part.strip() for part in str(curve.stop_reason).split(",")}
+        if own is not None and len(curve) > 1 and ends <= COMPLETE_ENDS:
+            lo, hi = float(np.min(curve.parameters[:, 1])), float(np.max(curve.parameters[:, 1]))
+            span = out.get(own, (lo, hi))
+            out[own] = (min(lo, span[0]), max(hi, span[1]))
+    return out
+
+
+def _column_feasibility(curve, limits, decided: dict[str, tuple[float, float]]) -> np.ndarray:
+    """(M,) False where a limit breaks that is decided for the whole column of that sample: one on the
+    second parameter itself, or one whose edge-to-edge saturation curve does not reach that column."""
+    ok = curve_feasibility(curve, limits, only=curve.parameter_names[1].removesuffix("_target"))
+    p2 = curve.parameters[:, 1]
+    for name, (lo, hi) in decided.items():
+        if name != saturated_quantity(curve):
+            ok &= curve_feasibility(curve, limits, only=name) | ((p2 >= lo) & (p2 <= hi))
+    return ok
+
+
+def _bound(curve, branch, p2_0: float, limits, decided=None) -> Bound | None:
     if curve.kind not in ("LP", "H") and not curve.kind.startswith("SAT"):
         return None
     piece = _piece_through(curve, p2_0)
@@ -140,12 +187,11 @@ def _bound(curve, branch, p2_0: float, limits) -> Bound | None:
     c0 = float(np.interp(p2_0, p2, p1))
     if not math.isfinite(c0):
         return None
-    side = _good_side(curve, c0, np.asarray(branch.parameter, dtype=float), np.asarray(branch.stable, dtype=bool),
-                      np.asarray(branch.feasible, dtype=bool))
+    side = _good_side(curve, c0, np.asarray(branch.parameter, dtype=float), _branch_status(curve, branch, limits))
     if not side:
         return None
     feasible = curve_feasibility(curve, limits)
-    column = curve_feasibility(curve, limits, only=curve.parameter_names[1].removesuffix("_target"))
+    column = _column_feasibility(curve, limits, decided or {})
     return Bound(curve.name, p2, p1, c0, side, rows, feasible[rows], column[rows])
 
 
@@ -170,8 +216,11 @@ def stable_feasible_region(curves: list, branch, p2_0: float, limits=(),
     the curves' p2)."""
     p2_all = np.concatenate([c.parameters[:, 1] for c in curves] + [[p2_0]])
     lo2, hi2 = span if span is not None else (float(np.min(p2_all)), float(np.max(p2_all)))
-    grid = np.unique(np.append(np.linspace(lo2, hi2, GRID), p2_0))
-    bounds = tuple(b for b in (_bound(c, branch, p2_0, limits) for c in curves) if b is not None)
+    corners = [p.parameters[1] for c in curves for p in c.special_points if p.kind in ("SAT", "H")
+               and lo2 <= p.parameters[1] <= hi2]   # a column at every crossing: corners fall on the grid
+    grid = np.unique(np.concatenate([np.linspace(lo2, hi2, GRID), [p2_0], corners]))
+    decided = _decided_spans(curves)
+    bounds = tuple(b for b in (_bound(c, branch, p2_0, limits, decided) for c in curves) if b is not None)
     p1_all = np.concatenate([c.parameters[:, 0] for c in curves] + [np.asarray(branch.parameter, dtype=float)])
     p1_min, p1_max = float(np.min(p1_all)), float(np.max(p1_all))
     stretches, unresolved = [], []

@@ -68,9 +68,14 @@ def test_envelope_ends_at_the_sideslip_limit_without_a_curve_of_its_own():
 def test_envelope_figure_shades_the_region_and_writes_the_turn_at_its_corner():
     result, curves, region = envelope()
     turns = envelope_turns(region, curves)
-    ((p1, p2), (rate, radius)), = turns["corners"]  # Hopf x throttle saturation, β ≈ −19.3°
+    # the region's two corners: Hopf x throttle saturation (β ≈ −19.3°) and, on the sideslip limit,
+    # throttle saturation x β = −30° (a column of the region's grid at every crossing: both found)
     hopf = next(c for c in curves if c.kind == "H")
+    throttle = next(c for c in curves if c.kind == "SAT-throttle_max")
     (corner,) = [p for p in hopf.special("SAT") if p.name == "throttle_max"]
+    (on_limit,) = [p for p in throttle.special("SAT") if p.name == "beta_min"]
+    assert sorted(p for p, _ in turns["corners"]) == sorted([corner.parameters, on_limit.parameters])
+    ((p1, p2), (rate, radius)), = [c for c in turns["corners"] if c[0] == corner.parameters]
     assert (p1, p2) == corner.parameters
     names = list(hopf.output_names)
     assert rate == hopf.outputs[corner.index, names.index("turn_rate")]
