@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import os
+import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any
@@ -26,6 +27,7 @@ EXIT_OK = 0
 EXIT_RUN_FAILED = 1
 EXIT_INVALID_INPUT = 2
 EXIT_INTERRUPTED = 130
+EXIT_CLOSED_PIPE = 141   # 128 + SIGPIPE: what the shell reports for a writer whose reader left (`| head`)
 
 app = typer.Typer(
     name="airship",
@@ -47,7 +49,9 @@ OutputOption = Annotated[Path | None, typer.Option(
 OverwriteOption = Annotated[bool, typer.Option("--overwrite", help="Replace an existing result file.")]
 QuietOption = Annotated[bool, typer.Option("-q", "--quiet", help="Print only the file written.")]
 VerboseOption = Annotated[bool, typer.Option("-v", "--verbose", help="Print more detail (run statistics).")]
-PIPE_WIDTH = 140  # tables written to files and pipes are not cut to 80 columns
+# tables written to files and pipes are never cut: rich wraps or cuts at the console width, so a pipe
+# gets one wider than any table (a table takes only the width it needs; lines are not padded)
+PIPE_WIDTH = 100_000
 
 
 def out_console() -> Console:
@@ -82,6 +86,17 @@ def check_verbosity(verbose: bool, quiet: bool) -> None:
         raise InputError("-v/--verbose and -q/--quiet contradict each other; give one", key="--verbose")
 
 
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that the interpreter's final flush into the closed pipe stays quiet."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):  # stdout already replaced (tests capture it): nothing to flush
+        pass
+    finally:
+        os.close(devnull)
+
+
 def report_errors(command: Callable[..., Any]) -> Callable[..., Any]:
     """Decorator for command functions: turn library errors into a message and an exit code."""
 
@@ -98,6 +113,9 @@ def report_errors(command: Callable[..., Any]) -> Callable[..., Any]:
         except KeyboardInterrupt:
             err_console.print("[bold red]interrupted[/]; no result file was written", markup=True)
             raise typer.Exit(EXIT_INTERRUPTED) from None
+        except BrokenPipeError:  # the reader closed the pipe (`airship info -v | head -3`): not a bug
+            _silence_stdout()
+            raise typer.Exit(EXIT_CLOSED_PIPE) from None
         except (typer.Exit, typer.Abort, SystemExit):
             raise
         except Exception as exc:  # a bug: say what and where, without a traceback (AIRSHIP_DEBUG=1 shows it)

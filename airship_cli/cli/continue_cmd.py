@@ -23,7 +23,7 @@ from airship_cli.cli.common import (
 )
 
 
-def _print_result(console, result, verbose: bool) -> None:
+def _print_result(console, result, verbose: bool, limits=()) -> None:
     """Each branch's summary and tables, then its cycles and curves (numpy: loaded here, not for --help)."""
     from airship_cli.cli.curves_display import curve_summary_line
     from airship_cli.cli.cycles_display import cycles_summary_line
@@ -36,7 +36,7 @@ def _print_result(console, result, verbose: bool) -> None:
     )
 
     for branch in result.branches.values():
-        console.print(branch_summary_line(branch))
+        console.print(branch_summary_line(branch, limits))
         if verbose:
             console.print(branch_statistics_line(branch))
         console.print(special_points_table(branch))
@@ -77,7 +77,7 @@ def continue_command(
     for warning in result.warnings:
         console.print(styled("yellow", "warning:", f" {warning}"))
     if not quiet:
-        _print_result(console, result, verbose)
+        _print_result(console, result, verbose, getattr(loaded, "limits", ()))
     console.print(f"wrote {target} ({result.elapsed_s:.2f} s)")
     if result.incomplete_reason == "max_wall":   # a branch used up continuation.max_wall_s: like max_points
         err_console.print(f"warning: a branch used up its wall-clock budget (continuation.max_wall_s): {target} "

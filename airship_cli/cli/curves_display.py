@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from airship_cli.cli.display import fmt, to_display
@@ -31,11 +33,34 @@ def coefficient_texts(coefficients: dict[str, float]) -> list[str]:
             for k, v in coefficients.items() if not k.endswith("_error")]
 
 
+_SOURCE = re.compile(r"^(?P<what>.+) at (?P<name>\S+) = (?P<value>\S+)(?: (?P<unit>\S+))?$")
+
+
+def shown_name(name: str) -> str:
+    """A curve's parameter as the scenario names it: a constraint's target ``beta_target`` is ``beta``."""
+    return name.removesuffix("_target")
+
+
+def source_text(curve) -> str:
+    """The point a curve starts from, its parameter in display units (the file keeps SI:
+    ``H at elevator = 0.0884712 rad`` reads ``H at elevator = 5.06903 deg``)."""
+    match = _SOURCE.match(curve.source)
+    if match is None:
+        return curve.source
+    try:
+        value = float(match["value"])
+    except ValueError:
+        return curve.source
+    shown, label = to_display(value, match["unit"] or "1")
+    unit = "" if label in ("-", "1", "") else f" {label}"
+    return f"{match['what']} at {match['name']} = {fmt(float(shown))}{unit}"
+
+
 def _at(curve, values) -> str:
     parts = []
     for name, unit, value in zip(curve.parameter_names, curve.parameter_units, values, strict=True):
         shown, label = to_display(float(value), unit)
-        parts.append(f"{name} {fmt(float(shown))}" + ("" if label in ("-", "1", "") else f" {label}"))
+        parts.append(f"{shown_name(name)} {fmt(float(shown))}" + ("" if label in ("-", "1", "") else f" {label}"))
     return ", ".join(parts)
 
 
@@ -46,7 +71,8 @@ def curve_summary_line(curve) -> str:
     for k, (name, unit) in enumerate(zip(curve.parameter_names, curve.parameter_units, strict=True)):
         lo, label = to_display(float(np.min(curve.parameters[:, k])), unit)
         hi, _ = to_display(float(np.max(curve.parameters[:, k])), unit)
-        ranges.append(f"{name} {fmt(float(lo))} to {fmt(float(hi))}" + ("" if label in ("-", "1", "") else f" {label}"))
+        unit_text = "" if label in ("-", "1", "") else f" {label}"
+        ranges.append(f"{shown_name(name)} {fmt(float(lo))} to {fmt(float(hi))}{unit_text}")
     points = []
     for p in curve.special_points:
         extra = ", ".join(coefficient_texts(p.coefficients))
@@ -55,7 +81,7 @@ def curve_summary_line(curve) -> str:
     neutral = int(np.count_nonzero(curve.neutral_saddle))
     notes = f", {neutral} neutral-saddle points" if neutral else ""
     ranges.extend(_turns(curve))
-    return (f"curve {curve.name} ({curve.kind}) from {curve.source}: {len(curve)} points{notes}, "
+    return (f"curve {curve.name} ({curve.kind}) from {source_text(curve)}: {len(curve)} points{notes}, "
             f"{'; '.join(ranges)}; {'; '.join(points) or 'no special points'}; stop: {curve.stop_reason}")
 
 

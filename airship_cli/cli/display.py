@@ -13,9 +13,11 @@ from airship_cli.continuation.kinds import branch_fields
 from airship_cli.display_names import SYMBOLS, to_display
 from airship_cli.maneuver.analysis import designed_points, intervals, stable_feasible
 from airship_cli.maneuver.intervals import WHAT as LOCATED
-from airship_cli.maneuver.intervals import located_intervals
+from airship_cli.maneuver.intervals import broken_limits, located_intervals
 from airship_cli.maneuver.result import TrimBranch
 
+# the damping ratio is written out: ζ is the thrust tilt (the paper's symbol, a column of these tables)
+DAMPING = "damping ratio"
 MAX_VALUE_COLUMNS = 8   # value columns per special-points table; more states continue in the next table
 
 
@@ -127,7 +129,7 @@ def intervals_table(branch: TrimBranch) -> Table:
 
 def margin_text(branch: TrimBranch) -> str:
     m = branch.design_margin
-    text = f"least-damped ζ ≥ {m.min_damping_ratio:g}"
+    text = f"least-damped mode's {DAMPING} ≥ {m.min_damping_ratio:g}"
     if math.isfinite(m.min_decay_rate):
         text += f" or max Re λ ≤ −{m.min_decay_rate:g} 1/s"
     return text + (", |α|, |β| within the aerodynamics' limits" if branch.aero_valid is not None else "")
@@ -144,7 +146,7 @@ def designed_table(branch: TrimBranch) -> Table:
                         f" — branch {branch.name}", title_justify="left")
     table.add_column("criterion", min_width=16)        # "minimum throttle" stays on one line
     table.add_column("value", justify="right")
-    table.add_column("ζ", justify="right")
+    table.add_column(DAMPING, justify="right")
     table.add_column("−max Re λ [1/s]", justify="right")
     if branch.has_altitude_mode:
         table.add_column("with h: max Re λ", justify="right")
@@ -188,13 +190,27 @@ def branch_statistics_line(branch: TrimBranch) -> str:
             f"{branch.n_newton_iterations} Newton iterations, {branch.elapsed_s:.2f} s; {branch.message}")
 
 
-def branch_summary_line(branch: TrimBranch) -> str:
+def branch_summary_line(branch: TrimBranch, limits=()) -> str:
+    """One line per branch; a branch infeasible everywhere names the scenario's ``limits`` it breaks."""
     lo, unit = to_display(float(np.min(branch.parameter)), branch.parameter_unit)
     hi, _ = to_display(float(np.max(branch.parameter)), branch.parameter_unit)
     unit = "" if unit in ("-", "1", "") else f" {unit}"
     return (f"branch {branch.name}: {len(branch)} points, {branch.parameter_name} from {fmt(lo)} to "
             f"{fmt(hi)}{unit}; {int(np.sum(branch.stable))} stable{_only_fixed_density(branch)}, "
-            f"{int(np.sum(branch.feasible))} feasible; stop: {stop_text(branch)}")
+            f"{int(np.sum(branch.feasible))} feasible{_infeasible_text(branch, limits)}; stop: {stop_text(branch)}")
+
+
+def _infeasible_text(branch: TrimBranch, limits) -> str:
+    """`` (infeasible everywhere: rudder_min broken at all 159 trims)`` for a branch with no feasible trim."""
+    if len(branch) == 0 or np.any(branch.feasible):
+        return ""
+    broken = broken_limits(branch, limits)
+    if not broken:
+        return " (infeasible everywhere)"
+    total = len(branch)
+    parts = [f"{name} broken at all {n} trims" if n == total else f"{name} broken at {n} of {total} trims"
+             for name, n in broken]
+    return f" (infeasible everywhere: {', '.join(parts)})"
 
 
 def _only_fixed_density(branch: TrimBranch) -> str:

@@ -74,3 +74,26 @@ def located_intervals(branch: TrimBranch, what: str) -> list[LocatedInterval]:
             unit=branch.parameter_unit, from_point=lo or located.get(iv.first, ""),
             to_point=hi or located.get(iv.last, "")))
     return out
+
+
+def _values(branch: TrimBranch, name: str) -> np.ndarray | None:
+    for names, data in ((branch.state_names, branch.states), (branch.control_names, branch.controls),
+                        (branch.output_names, branch.outputs)):
+        if name in names:
+            return np.asarray(data[:, list(names).index(name)], dtype=float)
+    return None
+
+
+def broken_limits(branch: TrimBranch, limits) -> list[tuple[str, int]]:
+    """(limit event name, number of trims breaking it) for every side of the scenario's ``limits``
+    (``Limit``s) broken somewhere on ``branch``, most often broken first: ``[("rudder_min", 159)]``."""
+    out = []
+    for limit in limits:
+        values = _values(branch, limit.quantity.name)
+        if values is None:
+            continue
+        broken = ~np.asarray(limit.holds(values), dtype=bool)
+        low = int(np.count_nonzero(broken & (values < limit.lower)))
+        high = int(np.count_nonzero(broken & (values > limit.upper)))
+        out += [(f"{limit.quantity.name}_{side}", n) for side, n in (("min", low), ("max", high)) if n]
+    return sorted(out, key=lambda item: -item[1])

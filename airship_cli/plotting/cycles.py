@@ -13,9 +13,13 @@ Figures are :class:`matplotlib.figure.Figure` objects (no pyplot state); the cal
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 
+from airship_cli.plotting.curves import fitting_legend
 from airship_cli.plotting.style import (
     INFEASIBLE_COLOR,
     LINE_WIDTH,
@@ -72,6 +76,8 @@ def amplitude_figure(record, trims, title: str) -> Figure:
     px_trims = display_values(trims.parameter, trims.parameter_unit)
     eq = record.equilibria
     px_eq = None if eq is None else display_values(eq.parameter, record.parameter_unit)
+    hopf = hopf_point(record, trims)
+    hopf_mark, hopf_colour = point_style("H")
     for ax, k in zip(grid(fig, len(states), 2), states, strict=True):
         unit = record.state_units[k]
         name = b.state_names[k]
@@ -90,14 +96,52 @@ def amplitude_figure(record, trims, title: str) -> Figure:
             for key in ("state_max", "state_min"):
                 ax.plot(px_cycles[sp.index], display_values(getattr(b, key)[sp.index, k], unit), mark,
                         color=colour, ms=6)
-        hopf_mark, hopf_colour = point_style("H")
-        ax.plot(px_cycles[0], display_values(0.5 * (b.state_max[0, k] + b.state_min[0, k]), unit), hopf_mark,
-                color=hopf_colour, ms=5, alpha=0.6)
+        if hopf is not None and trim_index is not None:   # the Hopf trim the cycles are born at
+            ax.plot(display_values(hopf.parameter, trims.parameter_unit),
+                    display_values(hopf.states[trim_index], unit), hopf_mark, color=hopf_colour, ms=8,
+                    mec="black", mew=0.8, zorder=5)
         if trim_index is not None and eq is not None:
             _faint(ax, px_trims, display_values(trims.states[:, trim_index], unit))
         ax.set_xlabel(axis_label(b.parameter_name, record.parameter_unit, symbols))
         ax.set_ylabel(axis_label(name, unit, symbols))
+    fitting_legend(fig, _amplitude_handles(record, eq is not None, hopf))
     return fig
+
+
+_SOURCE = re.compile(r"^(?:(?P<branch>[^:]+):)?H(?P<number>\d*)$")
+
+
+def hopf_point(record, trims):
+    """The located Hopf point of ``trims`` the cycles start from (``source`` ``main:H1``: the first H of
+    branch main), or None (cycles from a flight, or a file without it)."""
+    match = _SOURCE.match(record.source.strip())
+    if match is None or (match["branch"] or "main") != trims.name:
+        return None
+    hopfs = [p for p in trims.special_points if p.kind == "H"]
+    number = int(match["number"] or 1)
+    return hopfs[number - 1] if 0 < number <= len(hopfs) else None
+
+
+def _amplitude_handles(record, with_equilibria: bool, hopf) -> list[Line2D]:
+    """The legend of the amplitude figure: what each line style, colour and marker is."""
+    lines = []
+    if with_equilibria:
+        lines += [Line2D([], [], color=EQUILIBRIA_COLOR, ls=STABLE_STYLE,
+                         label="equilibria at the Hopf controls, stable"),
+                  Line2D([], [], color=EQUILIBRIA_COLOR, ls=UNSTABLE_STYLE, label="… unstable")]
+    lines += [Line2D([], [], color=CYCLE_COLOR, ls=STABLE_STYLE, label="cycles: max and min, stable"),
+              Line2D([], [], color=CYCLE_COLOR, ls=UNSTABLE_STYLE, label="… unstable"),
+              Line2D([], [], color=INFEASIBLE_COLOR, ls=STABLE_STYLE, label="… infeasible")]
+    lines.append(Line2D([], [], color=color(0), alpha=1.0 if not with_equilibria else 0.35, lw=LINE_WIDTH,
+                        label="constrained trims" + (" (controls vary)" if with_equilibria else "")))
+    if hopf is not None:
+        mark, colour = point_style("H")
+        lines.append(Line2D([], [], ls="none", marker=mark, color=colour, mec="black", mew=0.8, ms=8,
+                            label=f"{record.source.split(':')[-1]}: the Hopf point the cycles start from"))
+    for kind in dict.fromkeys(sp.kind for sp in record.branch.special_points):
+        mark, colour = point_style(kind)
+        lines.append(Line2D([], [], ls="none", marker=mark, color=colour, ms=6, label=kind))
+    return lines
 
 
 def _faint(ax, x, y) -> None:

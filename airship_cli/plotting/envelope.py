@@ -11,7 +11,7 @@ from matplotlib.lines import Line2D
 from airship_cli.errors import InputError
 from airship_cli.plotting import style
 from airship_cli.plotting.loci import loci_figure, turns
-from airship_cli.plotting.sweep_series import sweep_series, swept_name
+from airship_cli.plotting.sweep_series import key_axis_label, key_values, sweep_series, swept_name
 
 _PANELS = (("max_turn_rate", "rad/s", "turn_rate", "fastest turn"),
            ("min_turn_radius", "m", "turn_radius", "tightest turn"))
@@ -45,14 +45,14 @@ def envelope_figure(summary: Any, title: str) -> Figure:
     axes = style.grid(fig, 2, 2)
     for ax, (field, unit, name, label) in zip(axes, _PANELS, strict=True):
         for i, (text, order) in enumerate(series):
-            x = style.display_values(x_si[order], x_unit)
+            x, _ = key_values(keys[0], x_si[order], x_unit)
             best = np.abs(style.display_values(np.asarray(summary.envelope[field], float)[order], unit))
             loose = np.abs(style.display_values(np.asarray(summary.envelope[f"{field}_feasible"], float)[order],
                                                 unit))
             ax.plot(x, loose, "x--", color="0.55" if len(series) == 1 else style.color(i), alpha=1.0 if
                     len(series) == 1 else 0.45, label=f"_envelope feasible trims {text}")
             ax.plot(x, best, "o-", color=style.color(i), label=f"_envelope stable feasible trims {text}")
-        ax.set_xlabel(style.axis_label(swept_name(keys[0]), x_unit))
+        ax.set_xlabel(key_axis_label(keys[0], x_unit))
         ax.set_ylabel(f"{label}: |{style.symbol(name)}| [{style.unit_label(unit)}]")
     fig.suptitle(f"{title}: turn envelope against {keys[0]}")
     if len(series) == 1:

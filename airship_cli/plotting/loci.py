@@ -18,6 +18,7 @@ from matplotlib.lines import Line2D
 from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.plotting import style
 from airship_cli.plotting.curves import fitting_legend
+from airship_cli.plotting.sweep_series import key_axis_label, key_values, sweep_series
 
 TURN_RATE_FLOOR = 1e-6   # rad/s: a sweep with no |ψ̇| above this anywhere does not turn
 
@@ -56,7 +57,8 @@ def _parameter_unit(summary: Any) -> str:
 
 
 def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figure:
-    """The parameter of every special point against the first swept key, one curve per kind and rank."""
+    """The parameter of every special point against the first swept key, one curve per kind and rank;
+    a sweep over more keys: one such curve per combination of the further keys' values (its colour)."""
     x_si = np.asarray(summary.tasks["sweep_values"], float)[:, 0]
     x_unit = str(np.atleast_1d(summary.units.get("tasks/sweep_values", ["1"]))[0])
     p_unit = _parameter_unit(summary)
@@ -64,32 +66,58 @@ def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figur
     p_name = next((str(n) for n in names if str(n)), "parameter")
     fig = style.new_figure(style.grid_height(1, 1))
     [ax] = style.grid(fig, 1, 1)
+    groups = sweep_series(summary, np.ones(x_si.shape, dtype=bool))
+    series = sorted(_series(summary).items())
     handles = []
-    for k, ((kind, name, rank), points) in enumerate(sorted(_series(summary).items())):
-        points.sort(key=lambda p: x_si[p[0]])
-        xs = style.display_values([x_si[r] for r, _, _ in points], x_unit)
-        ys = style.display_values([p for _, p, _ in points], p_unit)
-        marker, color = style.point_style(kind)
-        color = color if rank == 0 else style.color(k)
-        ax.plot(xs, ys, "-", color=color, linewidth=1.4, label=f"_locus {kind} {name} {rank}")
-        for (_, _, crit), px, py in zip(points, xs, ys, strict=True):
-            ax.plot([px], [py], linestyle="none", marker=marker, markersize=6, markeredgecolor="black",
-                    markerfacecolor="white" if crit == "supercritical" else color, markeredgewidth=0.6,
-                    label=f"_point {kind} {name} {crit}")
-        row = kind_row(kind)
-        what = name if row.named else row.locus_text
-        handles.append(Line2D([], [], color=color, marker=marker, markeredgecolor="black",
-                              label=what + (f" ({rank + 1})" if rank else "")))
+    for g, (_, rows) in enumerate(groups):
+        members = set(rows.tolist())
+        for k, ((kind, name, rank), points) in enumerate(series):
+            points = sorted((p for p in points if p[0] in members), key=lambda p: x_si[p[0]])
+            if not points:
+                continue
+            colour = _colour(kind, rank, k, g, len(groups))
+            _draw_locus(ax, keys[0], x_si, x_unit, p_unit, points, kind, name, rank, colour,
+                        "-" if rank == 0 or len(groups) == 1 else ":")
+            if g == 0 or len(groups) > 1 and not any(h.get_label() == _what(kind, name, rank) for h in handles):
+                handles.append(Line2D([], [], color=colour if len(groups) == 1 else "black",
+                                      marker=style.point_style(kind)[0], markeredgecolor="black",
+                                      label=_what(kind, name, rank)))
+    if len(groups) > 1:   # the colours name the further keys' values
+        handles += [Line2D([], [], color=style.color(g), lw=2.0, label=text) for g, (text, _) in enumerate(groups)]
     critical = [kind for kind, _, _ in _series(summary) if "lyapunov" in kind_row(kind).field_names()]
     if critical:   # kinds with a criticality (Hopf points: the first Lyapunov coefficient)
         handles.append(Line2D([], [], linestyle="none", marker=style.point_style(critical[0])[0],
                               markerfacecolor="white", markeredgecolor="black",
                               label=f"open: supercritical {kind_row(critical[0]).name}, filled: subcritical"))
-    ax.set_xlabel(style.axis_label(x_name, x_unit))
+    ax.set_xlabel(key_axis_label(keys[0], x_unit))
     ax.set_ylabel(style.axis_label(p_name, p_unit))
-    fig.suptitle(f"{title}: special points against {keys[0]}")
+    fig.suptitle(f"{title}: special points against {keys[0]}" + (f", one line per {', '.join(keys[1:])}"
+                                                                 if len(groups) > 1 else ""))
     if handles:
         fitting_legend(fig, handles)
     else:
         ax.text(0.5, 0.5, "no special points in any task", transform=ax.transAxes, ha="center", va="center")
     return fig
+
+
+def _what(kind: str, name: str, rank: int) -> str:
+    row = kind_row(kind)
+    return (name if row.named else row.locus_text) + (f" ({rank + 1})" if rank else "")
+
+
+def _colour(kind: str, rank: int, k: int, group: int, groups: int) -> str:
+    """One sweep key: the kind's colour (the first rank), else a colour per curve; more keys: per group."""
+    if groups > 1:
+        return style.color(group)
+    return style.point_style(kind)[1] if rank == 0 else style.color(k)
+
+
+def _draw_locus(ax, key, x_si, x_unit, p_unit, points, kind, name, rank, colour, line) -> None:
+    xs, _ = key_values(key, [x_si[r] for r, _, _ in points], x_unit)
+    ys = style.display_values([p for _, p, _ in points], p_unit)
+    marker = style.point_style(kind)[0]
+    ax.plot(xs, ys, line, color=colour, linewidth=1.4, label=f"_locus {kind} {name} {rank}")
+    for (_, _, crit), px, py in zip(points, xs, ys, strict=True):
+        ax.plot([px], [py], linestyle="none", marker=marker, markersize=6, markeredgecolor="black",
+                markerfacecolor="white" if crit == "supercritical" else colour, markeredgewidth=0.6,
+                label=f"_point {kind} {name} {crit}")

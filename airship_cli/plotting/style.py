@@ -97,7 +97,8 @@ def unit_label(si_unit: str) -> str:
 
 
 _MORE_SYMBOLS = {"psi": "ψ", "time": "t", "dynamic_pressure": "q̄", "power": "P", "thrust": "T",
-                 "eig_real": "Re λ", "eig_frequency": "Im λ", "eig_damping": "ζ"}
+                 "eig_real": "Re λ", "eig_frequency": "Im λ",
+                 "eig_damping": "damping ratio"}   # written out: ζ is the thrust tilt (paper Eq. 14)
 # matplotlib draws a combining dot (ψ̇) beside the letter: these are written in mathtext
 _FIGURE_SYMBOLS = {"turn_rate": r"$\dot{\psi}$"}
 

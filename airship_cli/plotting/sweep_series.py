@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from airship_cli.plotting import style
+from airship_cli.units import DIMENSIONS, UNITS, Unit, dimension_of
 
 
 def swept_name(key: str) -> str:
@@ -17,10 +18,37 @@ def swept_name(key: str) -> str:
     return stem if stem and suffix in ("deg", "rad", "mps", "m", "km", "kgpm3", "degps", "radps") else leaf
 
 
+def key_unit(key: str, si_unit: str) -> Unit | None:
+    """The unit the sweep file gives ``key`` in (``condition.altitude_km``: km), when it is one of
+    the unit suffixes of that quantity's dimension; None: the default display unit (radians are
+    shown in degrees, as everywhere people read)."""
+    suffix = key.split(".")[-1].rpartition("_")[2]
+    try:
+        allowed = DIMENSIONS[dimension_of(si_unit)][1]
+    except (KeyError, ValueError):
+        return None
+    if suffix not in allowed or suffix in ("rad", "radps", ""):
+        return None
+    return UNITS[suffix]
+
+
+def key_values(key: str, values_si, si_unit: str) -> tuple[np.ndarray, str]:
+    """(values, unit label) of a swept key as people read it: in the sweep file's own unit."""
+    unit = key_unit(key, si_unit)
+    if unit is None:
+        return style.display_values(values_si, si_unit), style.unit_label(si_unit)
+    return np.asarray(values_si, dtype=float) / unit.to_si, style.unit_label(si_unit if unit.to_si == 1.0 else
+                                                                             unit.label)
+
+
+def key_axis_label(key: str, si_unit: str) -> str:
+    """``h [km]``: the swept key's symbol and the unit the sweep file gives it in."""
+    return style.axis_label(swept_name(key), si_unit, unit=key_values(key, [0.0], si_unit)[1])
+
+
 def _value_text(key: str, value_si: float, si_unit: str) -> str:
-    shown = float(style.display_values([value_si], si_unit)[0])
-    unit = style.unit_label(si_unit)
-    return f"{style.symbol(swept_name(key))} = {shown:g}" + ("" if unit == "-" else f" {unit}")
+    values, unit = key_values(key, [value_si], si_unit)
+    return f"{style.symbol(swept_name(key))} = {float(values[0]):g}" + ("" if unit == "-" else f" {unit}")
 
 
 def sweep_series(summary: Any, keep: np.ndarray) -> list[tuple[str, np.ndarray]]:

@@ -20,8 +20,9 @@ from airship_cli.continuation.kinds import LEVEL_CURVE
 from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.errors import AirshipError
 from airship_cli.maneuver.curves import scenario_of
+from airship_cli.plotting.box_place import place_box
 from airship_cli.plotting.envelope_region import Region, edge_outputs, stable_feasible_region
-from airship_cli.plotting.style import LINE_WIDTH, axis_label, color, display_values, new_figure
+from airship_cli.plotting.style import LINE_WIDTH, axis_label, color, display_values, new_figure, symbol
 from airship_cli.plotting.sweep_overlay import SweepLocus, sweep_locus
 
 KIND_COLORS = {"H": "#d62728", "LP": "#1f77b4"}
@@ -45,31 +46,65 @@ def curves_figure(curves: list, branches: dict, title: str, region: Region | Non
     symbols = bool(first.control_names)
     fig = new_figure(6.0)
     ax = fig.add_subplot(1, 1, 1)
-    fig.suptitle(f"{title}: curves in ({first.parameter_names[1]}, {first.parameter_names[0]})")
+    x_name, y_name = (shown_name(n) for n in first.parameter_names[::-1])
+    fig.suptitle(f"{title}: curves in ({symbol(x_name, symbols)}, {symbol(y_name, symbols)})")
     others = 0
+    crossings = _crossing_markers(curves)
     for curve in curves:
         tint = KIND_COLORS.get(curve.kind)
         if tint is None:
             tint, others = color(4 + others), others + 1  # not the green of the stable feasible band
-        _draw_curve(ax, curve, tint)
+        _draw_curve(ax, curve, tint, crossings)
+    for name, mark in crossings.items():   # one legend entry per limit crossed
+        ax.plot([], [], mark, mfc="none", mec="black", ms=6, mew=1.3, label=f"crosses the limit {name}")
     _source_branch(ax, branches.get("main"), first)
     if region is not None:
         _shade(ax, region, first)
-    if turns:
-        _write_turns(ax, turns, first)
+    box = _write_turns(ax, turns, first) if turns else None
     for locus in loci:
         what = locus.kind if locus.kind != "SAT" else locus.name
         ax.plot(display_values(locus.p2, first.parameter_units[1]), display_values(locus.p1, first.parameter_units[0]),
                 "x" if locus.kind == "H" else "+", color="black", ms=9, mew=1.6, zorder=6,
                 label=f"sweep: {what} of each run")
-    ax.set_xlabel(axis_label(first.parameter_names[1].removesuffix("_target"), first.parameter_units[1], symbols))
-    ax.set_ylabel(axis_label(first.parameter_names[0], first.parameter_units[0], symbols))
-    ax.legend(loc="best", fontsize=8)
+    ax.set_xlabel(axis_label(x_name, first.parameter_units[1], symbols))
+    ax.set_ylabel(axis_label(y_name, first.parameter_units[0], symbols))
+    legend = ax.legend(loc="best", fontsize=8)
     ax.grid(True, alpha=0.3)
+    if box is not None:
+        place_box(fig, ax, box, legend)
     return fig
 
 
-def _draw_curve(ax, curve, tint: str) -> None:
+def shown_name(name: str) -> str:
+    """A parameter as the scenario names it: a constraint's target ``beta_target`` is ``beta``."""
+    return name.removesuffix("_target")
+
+
+CROSSING_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "<", ">")
+
+
+def _crossing_name(curve, point) -> str | None:
+    """The limit a curve's point crosses: a SAT point's own; a Hopf point on a SAT curve is where the
+    Hopf curve crosses that curve's limit."""
+    if point.kind == "SAT":
+        return point.name
+    if point.kind == "H" and curve.kind.startswith("SAT-"):
+        return curve.kind.removeprefix("SAT-")
+    return None
+
+
+def _crossing_markers(curves) -> dict[str, str]:
+    """Limit name -> marker, in order of appearance, for every limit crossed on the curves."""
+    names = []
+    for curve in curves:
+        for p in curve.special_points:
+            name = _crossing_name(curve, p)
+            if name is not None and name not in names:
+                names.append(name)
+    return {name: CROSSING_MARKERS[i % len(CROSSING_MARKERS)] for i, name in enumerate(names)}
+
+
+def _draw_curve(ax, curve, tint: str, crossings: dict[str, str]) -> None:
     x = display_values(curve.parameters[:, 1], curve.parameter_units[1])
     y = display_values(curve.parameters[:, 0], curve.parameter_units[0])
     for a, b in _split(curve.neutral_saddle):
@@ -83,8 +118,8 @@ def _draw_curve(ax, curve, tint: str) -> None:
         if row.level == LEVEL_CURVE:   # a codimension-2 point: its marker from the table of kinds
             ax.plot(px, py, row.marker, color=row.color, ms=10, zorder=5)
             ax.annotate(p.kind, (px, py), textcoords="offset points", xytext=(6, 6), fontsize=9)
-        elif p.kind in ("SAT", "H"):  # a limit crossed (or the Hopf pair on a SAT curve): a corner
-            ax.plot(px, py, "o", color="black", ms=5, zorder=4)
+        elif _crossing_name(curve, p) is not None:  # a limit crossed (the Hopf pair on a SAT curve): a corner
+            ax.plot(px, py, crossings[_crossing_name(curve, p)], mfc="none", mec="black", ms=6, mew=1.3, zorder=4)
 
 
 def _source_branch(ax, branch, curve) -> None:
@@ -121,7 +156,9 @@ def _turn_text(rate: float, radius: float) -> str:
     return f"{shown:.3g} deg/s, R {abs(radius):.0f} m"
 
 
-def _write_turns(ax, turns: dict, curve) -> None:
+def _write_turns(ax, turns: dict, curve):
+    """The turn at the envelope's corners (beside them) and along its edges (a text box: returned, to be
+    placed by :func:`place_box` once the figure is laid out)."""
     for (p1, p2), (rate, radius) in turns["corners"]:
         px = float(display_values(p2, curve.parameter_units[1]))
         py = float(display_values(p1, curve.parameter_units[0]))
@@ -133,8 +170,8 @@ def _write_turns(ax, turns: dict, curve) -> None:
             float(display_values(np.nanmax(np.abs(rates)), "rad/s"))
         lines.append(f"{name}: {lo:.3g} to {hi:.3g} deg/s, {np.nanmin(np.abs(radii)):.0f} to "
                      f"{np.nanmax(np.abs(radii)):.0f} m")
-    ax.text(0.01, 0.01, "\n".join(lines), transform=ax.transAxes, fontsize=8, va="bottom", ha="left",
-            bbox={"boxstyle": "round", "facecolor": "white", "alpha": 0.8, "edgecolor": "#cccccc"})
+    return ax.text(0.01, 0.01, "\n".join(lines), transform=ax.transAxes, fontsize=8, va="bottom", ha="left",
+                   bbox={"boxstyle": "round", "facecolor": "white", "alpha": 0.8, "edgecolor": "#cccccc"})
 
 
 def envelope_turns(region: Region, curves: list) -> dict | None:

@@ -117,7 +117,7 @@ def test_designed_table_shows_the_margin():
     console = Console(width=250, record=True)
     console.print(designed_table(b))
     text = console.export_text()
-    assert "least-damped ζ ≥ 0.05 or max Re λ ≤ −0.02 1/s" in text
+    assert "least-damped mode's damping ratio ≥ 0.05 or max Re λ ≤ −0.02 1/s" in text
     assert "−max Re λ [1/s]" in text
     zeta = least_damping_ratio(b.eigenvalues[3:4])[0]
     assert f"{zeta:.3f}" in text
