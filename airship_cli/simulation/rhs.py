@@ -42,14 +42,25 @@ def phase_rates(t, y, pv, law, wind):
 key_on_sources(phase_rates, eq, atmosphere, names, controls)
 
 
-def compiled_rhs(P, law: np.ndarray, wind=(0.0, 0.0, 0.0)):
+class CompiledRhs:
+    """``rhs(t, y) -> (12,) array``, the call ``kernel(t, y, *args)`` of one compiled function; the ODE
+    step loop (``stepping.solve``) hands ``kernel`` and ``args`` to LSODA's C loop directly."""
+
+    __slots__ = ("args", "kernel")
+
+    def __init__(self, kernel, args: tuple):
+        self.kernel, self.args = kernel, args
+
+    def __call__(self, t, y) -> np.ndarray:
+        return self.kernel(float(t), np.ascontiguousarray(y, float), *self.args)    # one compiled signature
+
+
+def compiled_rhs(P, law: np.ndarray, wind=(0.0, 0.0, 0.0)) -> CompiledRhs:
     """``rhs(t, y) -> (12,) array``: one compiled call (:func:`phase_rates`) with ``law`` packed by
     ``controls.law_vector`` and a steady earth-axis ``wind`` [m/s]."""
-    pv = eq.pack(P)
     law = np.ascontiguousarray(law, float)
-    wind = np.asarray(wind, float).reshape(3)
-    kernel, contiguous = phase_rates, np.ascontiguousarray
-    return lambda t, y: kernel(float(t), contiguous(y), pv, law, wind)     # one compiled signature
+    wind = np.ascontiguousarray(np.asarray(wind, float).reshape(3))
+    return CompiledRhs(phase_rates, (eq.pack(P), law, wind))
 
 
 def make_rhs(P, controls_of, wind=(0.0, 0.0, 0.0), gust_of=None):

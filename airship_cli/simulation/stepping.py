@@ -8,7 +8,11 @@ does: the same steps, the same interpolant at the same sample times, and the sam
 so the numbers are those of solve_ivp to the bit (``tests/simulation/test_stepping.py`` compares).
 What changes is the cost of a step: solve_ivp calls every event function in Python and compares
 their signs with numpy; here the bounds ``y[i]·sign − offset`` are one compiled call, and only the
-phase's few other events (end conditions, wall clock, Ctrl-C) are Python calls.
+phase's few other events (end conditions, wall clock, Ctrl-C) are Python calls. With LSODA and a
+right-hand side that is one compiled call (``rhs.compiled_rhs``), LSODA's C loop calls that kernel
+itself (no Python frame per evaluation), and the samples of a step without an event are taken from
+LSODA's Nordsieck array directly (the arithmetic of scipy's ``LsodaDenseOutput``, without building
+it).
 """
 
 from __future__ import annotations
@@ -101,6 +105,45 @@ def _first_root(sol, functions, active: np.ndarray, t_old: float, t: float) -> t
     return int(active[order[0]]), float(roots[order[0]])
 
 
+def _lsoda_calls_kernel(solver, fun) -> bool:
+    """Hand LSODA's C loop the compiled kernel of ``fun`` and its data (``fun.kernel(t, y, *fun.args)``,
+    see ``rhs.compiled_rhs``): each evaluation is then one call from C instead of scipy's two Python
+    wrappers and ``fun`` around the same call (the same function of the same float and contiguous float64
+    array: the same numbers). LSODA counts those evaluations itself. False (nothing changed) for another
+    method or right-hand side."""
+    kernel = getattr(fun, "kernel", None)
+    if kernel is None or not isinstance(solver, LSODA):
+        return False
+    ode = solver._lsoda_solver                   # scipy's ode object: its f and f_params go to the C call
+    ode.f = kernel
+    ode.set_f_params(*fun.args)
+    return True
+
+
+def _evaluations(solver, direct: bool) -> int:
+    """The right-hand side evaluations: LSODA's own count (IWORK(12), NFE) when it called the kernel."""
+    return int(solver._lsoda_solver._integrator.iwork[11]) if direct else solver.nfev
+
+
+def _lsoda_samples(solver, times: np.ndarray) -> np.ndarray:
+    """``solver.dense_output()(times)`` of LSODA: scipy's ``LSODA._dense_output_impl`` and
+    ``LsodaDenseOutput._call_impl`` operation for operation (the same Nordsieck columns, powers and
+    ``np.dot``), without the two objects."""
+    integrator = solver._lsoda_solver._integrator
+    iwork, rwork = integrator.iwork, integrator.rwork
+    order, h, n = iwork[13], rwork[11], solver.n
+    yh = rwork[20:20 + (order + 1) * n].reshape((n, order + 1), order="F").copy()
+    if iwork[14] < order:
+        yh[:, -1] *= (h / rwork[10]) ** order
+    powers = _POWERS.get(int(order))
+    if powers is None:
+        powers = _POWERS[int(order)] = np.arange(order + 1)[:, None]
+    return np.dot(yh, ((times - solver.t) / h) ** powers)
+
+
+_POWERS: dict[int, np.ndarray] = {}     # order -> the exponents 0 .. order as a column (LsodaDenseOutput.p)
+
+
 def solve(fun, t_span, y0, *, method: str, t_eval: np.ndarray, rtol: float, atol: float, max_step: float,
           events=(), bounds: Bounds | None = None) -> Solution:
     """``solve_ivp(fun, t_span, y0, method, t_eval, events=events + bounds, rtol, atol, max_step)`` for
@@ -108,6 +151,8 @@ def solve(fun, t_span, y0, *, method: str, t_eval: np.ndarray, rtol: float, atol
     t0, tf = map(float, t_span)
     solver = METHODS[method](fun, t0, np.asarray(y0), tf, vectorized=False, rtol=rtol, atol=atol,
                              max_step=max_step)
+    direct = _lsoda_calls_kernel(solver, fun)
+    nordsieck = isinstance(solver, LSODA)
     y0 = solver.y
     direction = np.array([getattr(e, "direction", 0.0) for e in events], float)
     signs = direction.tolist()
@@ -149,12 +194,13 @@ def solve(fun, t_span, y0, *, method: str, t_eval: np.ndarray, rtol: float, atol
         t_eval_i_new = bisect_right(samples, t)            # np.searchsorted(t_eval, t, side="right")
         if t_eval_i_new > t_eval_i:
             t_eval_step = t_eval[t_eval_i:t_eval_i_new]
-            if sol is None:
-                sol = solver.dense_output()
             ts.append(t_eval_step)
-            ys.append(sol(t_eval_step))
+            if sol is None and nordsieck:
+                ys.append(_lsoda_samples(solver, t_eval_step))
+            else:
+                ys.append((sol or solver.dense_output())(t_eval_step))
             t_eval_i = t_eval_i_new
     message = MESSAGES.get(status, message)
     return Solution(t=np.hstack(ts) if ts else [], y=np.hstack(ys) if ys else [],
                     t_events=[np.asarray(te) for te in t_events], y_events=[np.asarray(ye) for ye in y_events],
-                    nfev=solver.nfev, status=status, message=message)
+                    nfev=_evaluations(solver, direct), status=status, message=message)
