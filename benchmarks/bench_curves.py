@@ -1,6 +1,8 @@
 """Two-parameter curves against one-parameter branches: the cost of a curve point as a ratio to
 the cost of a branch point of the same problem, both at the same fixed step and number of points,
-run alternately so that both see the same load (issue 15 asks for at most 3×).
+run alternately so that both see the same load (issue 15 asks for at most 3×). Times are process
+CPU time (the best of REPEATS), so that other work on the machine inflates them less; the last
+lines give the largest ratio per curve kind (H: Hopf, LP: fold, SAT: saturation).
 
 - straight_level_density, level_turn_beta (scenarios/envelopes/): the constrained airship problem
   (8 states + 3 freed controls): the branch in the elevator against the scenario's Hopf curve (in
@@ -30,7 +32,7 @@ from airship_cli.maneuver.problem import build_problem
 from airship_cli.maneuver.run import start_point
 
 ROOT = Path(__file__).resolve().parent.parent
-REPEATS = 5
+REPEATS = 9
 POINTS = 60
 
 
@@ -45,13 +47,13 @@ def _alternating(runs) -> list[tuple[float, int]]:
     best, points = [math.inf] * len(runs), [0] * len(runs)
     for _ in range(REPEATS):
         for i, run in enumerate(runs):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             points[i] = run()
-            best[i] = min(best[i], time.perf_counter() - t0)
+            best[i] = min(best[i], time.process_time() - t0)
     return list(zip(best, points, strict=True))
 
 
-def _scenario_rows(path: str, curves: tuple[str, ...], h: float = 0.01) -> list[tuple[str, float, int]]:
+def _scenario_rows(path: str, curves: tuple[str, ...], h: float = 0.01) -> list[tuple[str, str, float, int]]:
     """The scenario's branch and the named curves of its ``curves:`` (fixed steps, POINTS points)."""
     scenario = api.load_scenario(ROOT / "scenarios" / path)
     stem = scenario.name
@@ -60,7 +62,7 @@ def _scenario_rows(path: str, curves: tuple[str, ...], h: float = 0.01) -> list[
     u0, lam0 = start_point(mp)
     swept = scenario.parameter
     branch_settings = _fixed(h, parameter_min=swept.minimum, parameter_max=swept.maximum, events=mp.events)
-    runs, names = [lambda: len(continue_branch(mp.problem, u0, lam0, branch_settings))], [f"{stem} branch"]
+    runs, names = [lambda: len(continue_branch(mp.problem, u0, lam0, branch_settings))], [(f"{stem} branch", "")]
     for request in (r for r in scenario.curves if r.name in curves):
         point = find_point(result, request.source)
         to_si = second_parameter(mp, request.parameter).to_si
@@ -72,11 +74,11 @@ def _scenario_rows(path: str, curves: tuple[str, ...], h: float = 0.01) -> list[
                                     settings=settings))
 
         runs.append(curve)
-        names.append(f"{stem} {request.name}")
-    return [(name, *row) for name, row in zip(names, _alternating(runs), strict=True)]
+        names.append((f"{stem} {request.name}", point.kind))
+    return [(*name, *row) for name, row in zip(names, _alternating(runs), strict=True)]
 
 
-def _bratu_rows() -> list[tuple[str, float, int]]:
+def _bratu_rows() -> list[tuple[str, str, float, int]]:
     problem, u0, lam0 = ex.bratu(24)
     n = problem.n_unknowns
 
@@ -98,19 +100,24 @@ def _bratu_rows() -> list[tuple[str, float, int]]:
         return len(continue_fold_curve(two, fold.unknowns, fold.parameter, 0.0, _fixed(0.05, parameter_max=5.0)))
 
     rows = _alternating([branch, curve])
-    return [("bratu branch", *rows[0]), ("bratu LP curve", *rows[1])]
+    return [("bratu branch", "", *rows[0]), ("bratu LP curve", "LP", *rows[1])]
 
 
 def main() -> None:
-    print(f"{'run':40s} {'points':>6s} {'s':>8s} {'ms/point':>9s} {'ratio':>6s}")
+    print(f"{'run':40s} {'kind':>4s} {'points':>6s} {'s':>8s} {'ms/point':>9s} {'ratio':>6s}")
+    worst: dict[str, tuple[float, str]] = {}
     for rows in (_scenario_rows("envelopes/straight_level_density.yaml", ("hopf_density", "vmax_density")),
                  _scenario_rows("envelopes/level_turn_beta.yaml", ("hopf_beta", "throttle_max_beta")),
                  _scenario_rows("examples/brusselator_cell.yaml", ("hopf",), h=0.02),
                  _scenario_rows("examples/cusp.yaml", ("fold_ab",), h=0.02), _bratu_rows()):
-        base = rows[0][1] / rows[0][2]
-        for name, seconds, points in rows:
+        base = rows[0][2] / rows[0][3]
+        for name, kind, seconds, points in rows:
             per = seconds / points
-            print(f"{name:40s} {points:6d} {seconds:8.3f} {1e3 * per:9.2f} {per / base:6.2f}")
+            print(f"{name:40s} {kind:>4s} {points:6d} {seconds:8.3f} {1e3 * per:9.2f} {per / base:6.2f}")
+            if kind and per / base > worst.get(kind, (0.0, ""))[0]:
+                worst[kind] = (per / base, name)
+    for kind, (ratio, name) in worst.items():
+        print(f"curve point / branch point, {kind:>3s} curves: at most {ratio:5.2f}x ({name}; target 3x)")
 
 
 if __name__ == "__main__":

@@ -160,8 +160,13 @@ def _compiled_jacobians(spec: TrimSpec):
         if np.ndim(u) == 1:
             return jac(pv, base, slots, rows, np.asarray(u, dtype=float), float(p1), float(p2), M)
         U = np.ascontiguousarray(u.T, dtype=float)
-        p1, p2 = np.broadcast_to(p1, U.shape[:1]).tolist(), np.broadcast_to(p2, U.shape[:1]).tolist()
-        return np.array([jac(pv, base, slots, rows, U[k], p1[k], p2[k], M) for k in range(U.shape[0])])
+        k = U.shape[0]
+        p1 = [float(p1)] * k if np.ndim(p1) == 0 else np.asarray(p1, dtype=float).tolist()
+        p2 = [float(p2)] * k if np.ndim(p2) == 0 else np.asarray(p2, dtype=float).tolist()
+        out = np.empty((k, M - 2, M))
+        for j in range(k):
+            out[j] = jac(pv, base, slots, rows, U[j], p1[j], p2[j], M)
+        return out
 
     def value_and_jacobian(u, p1, p2):
         u, p1, p2 = np.asarray(u, dtype=float), float(p1), float(p2)

@@ -145,3 +145,85 @@ def test_gh_and_cp_without_derivatives_from_exact_jacobians():
     (cp,) = [p for p in cusp.points if p.kind == "CP"]
     assert max(abs(v) for v in cp.parameters) <= 1e-8
     assert cp.coefficients["c"] == pytest.approx(-1.0, abs=1e-6)
+
+
+def test_hopf_equations_are_one_column_of_g_so_the_jacobian_differentiates_along_two_directions():
+    """Both equations are entries g_0j, g_1j of one column of G: the extended Jacobian's rows need
+    A differentiated along v_j and A v_j only, four Jacobians (one batched call) per point."""
+    problem = ex.brusselator_cell()
+    batches: list[int] = []
+    jacobian = problem.jacobian
+
+    def counted(u, b, a):
+        if np.ndim(u) == 2:
+            batches.append(u.shape[1])
+            b, a = np.broadcast_to(b, u.shape[1:]), np.broadcast_to(a, u.shape[1:])
+            return np.array([jacobian(u[:, k], b[k], a[k]) for k in range(u.shape[1])])
+        return jacobian(u, b, a)
+
+    ev = TwoParameterEvaluator(dataclasses.replace(problem, jacobian=counted, batched_jacobian=True))
+    system = HopfSystem(ev, on_curve(1.2), 1.2)
+    (i0, j0), (i1, j1) = system.entries
+    assert j0 == j1 and {i0, i1} == {0, 1}
+    batches.clear()
+    U = np.append(on_curve(1.2)[:-1], 1.44)
+    rows = system.jacobian(U, 1.2)
+    assert batches == [4]  # X ± ε v_j, X ± ε A v_j
+    # the rows against central differences of the two equations themselves
+    h = 1e-6
+    X = np.append(U, 1.2)
+    for k in range(X.size):
+        Xp, Xm = X.copy(), X.copy()
+        Xp[k] += h
+        Xm[k] -= h
+        d = (system.residual(Xp[:-1], Xp[-1]) - system.residual(Xm[:-1], Xm[-1])) / (2 * h)
+        assert np.allclose(rows[:, k], d, rtol=1e-6, atol=1e-7)
+
+
+def test_zero_hopf_and_double_hopf_tests_at_engine_points_equal_their_own_eigen_solve():
+    """ZH and HH at the engine's analysed points come from the engine's eigenvalues (no second
+    eigen-solve): the same values as the tests computed from the state block."""
+    rng = np.random.default_rng(5)
+    problem = ex.brusselator_cell()
+    ev = TwoParameterEvaluator(problem)
+    system = HopfSystem(ev, on_curve(0.8), 0.8)
+    zh, hh = system.spectrum_events()
+
+    class Record:  # the fields of the engine's PointRecord these events read
+        def __init__(self, X, eigenvalues):
+            self.X, self.eigenvalues = X, eigenvalues
+
+    for a in (0.8, 1.1, 1.9):
+        U = np.append(on_curve(a)[:-1], a * a) + 1e-3 * rng.standard_normal(4)
+        A = system.state_matrix(U, a)
+        rec = Record(np.append(U, a), np.linalg.eigvals(A)[::-1])
+        assert zh.evaluate(rec, None) == pytest.approx(system.zero_hopf_test(U, a), rel=1e-12)
+        assert hh.evaluate(rec, None) == pytest.approx(system.double_hopf_test(U, a), rel=1e-12, abs=1e-15)
+
+
+def test_orthonormal_borders_are_the_q_of_qr_with_a_positive_diagonal():
+    from airship_cli.continuation.codim2.bordered import orthonormal
+    rng = np.random.default_rng(7)
+    near = np.column_stack([np.ones(5), np.ones(5) + 1e-9 * np.arange(5)])  # nearly dependent columns
+    for V, tol in ((rng.standard_normal((8, 2)), 1e-14), (near, 1e-7)):
+        Q, R = np.linalg.qr(V)
+        expected = Q * np.sign(np.diag(R))
+        assert np.max(np.abs(orthonormal(V) - expected)) <= tol
+        assert np.max(np.abs(orthonormal(V).T @ orthonormal(V) - np.eye(2))) <= 4e-15
+    dependent = np.column_stack([np.arange(4.0), 2 * np.arange(4.0)])  # falls back to QR, stays finite
+    assert np.isfinite(orthonormal(dependent)).all()
+
+
+def test_hopf_bordered_solution_solves_both_bordered_systems():
+    from airship_cli.continuation.codim2.bordered import hopf_solve
+    rng = np.random.default_rng(11)
+    n, kappa = 6, 0.9
+    A = rng.standard_normal((n, n))
+    B, C = np.linalg.qr(rng.standard_normal((n, 2)))[0], np.linalg.qr(rng.standard_normal((n, 2)))[0]
+    sol = hopf_solve(A, kappa, B, C)
+    M = np.block([[A @ A + kappa * np.eye(n), B], [C.T, np.zeros((2, 2))]])
+    rhs = np.vstack([np.zeros((n, 2)), np.eye(2)])
+    x, y = np.linalg.solve(M, rhs), np.linalg.solve(M.T, rhs)
+    assert np.allclose(sol.V, x[:n], rtol=0, atol=1e-13) and np.allclose(sol.G, x[n:], rtol=0, atol=1e-13)
+    assert np.allclose(sol.W, y[:n], rtol=0, atol=1e-13)
+    assert np.array_equal(sol.A2, np.einsum("ij,jk->ik", A, A) + kappa * np.eye(n))

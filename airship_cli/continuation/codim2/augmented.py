@@ -94,20 +94,20 @@ class AugmentedSystem:
         error O(δ²) + O(ε/δ²)), all products in one call."""
         ev, N, n = self.ev, self.N, self.n
         k = len(directions)
-        C = np.zeros((k, N))
-        C[:, :n] = directions
-        eps = self._steps(X, C, SECOND_STEP)
-        d = C * eps[:, None]
-        points = np.empty((4 * k, X.shape[0]))  # per direction: X + δc twice, X − δc twice
-        points[:] = X
-        points[0::4, :N] += d
-        points[1::4, :N] += d
-        points[2::4, :N] -= d
-        points[3::4, :N] -= d
-        V = np.zeros((N, 4 * k))  # along Re y, Im y at each point
+        C = np.array(directions)  # (k, n)
+        size = (np.abs(C) / (np.abs(X[:n]) + ev.scale[:n])).max(axis=1)
+        eps = np.where(size == 0.0, 1.0, SECOND_STEP / np.where(size == 0.0, 1.0, size))
+        d = (C * eps[:, None]).T  # (n, k)
+        # columns: per direction X + δc twice, X − δc twice (along Re y, Im y at each point)
+        points = np.repeat(X[:, None], 4 * k, axis=1)
+        points[:n, 0::4] += d
+        points[:n, 1::4] += d
+        points[:n, 2::4] -= d
+        points[:n, 3::4] -= d
+        V = np.zeros((N, 4 * k))
         V[:n, 0::2] = y.real[:, None]
         V[:n, 1::2] = y.imag[:, None]
-        P = ev.directional(points.T, V)[:n]
+        P = ev.directional(points, V)[:n]
         P = P[:, 0::2] + 1j * P[:, 1::2]  # (n, 2k): A(X + δc) y, A(X − δc) y for each c
         Ay = J[:n, :n] @ y
         return ((P[:, 0::2] + P[:, 1::2] - 2.0 * Ay[:, None]) / (eps * eps)).sum(axis=1)

@@ -12,13 +12,13 @@ n − 2, i.e. where A has eigenvalues ±i√κ (κ > 0: a Hopf pair; κ < 0: a n
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 from scipy.linalg import lapack
 
-_dgetrf, _dgetrs = lapack.dgetrf, lapack.dgetrs
+_dgetrf, _dgetrs, _dgetri = lapack.dgetrf, lapack.dgetrs, lapack.dgetri
 
 
 @dataclass
@@ -49,28 +49,19 @@ def fold_solve(Fu: np.ndarray, b: np.ndarray, c: np.ndarray) -> FoldSolution:
 
 
 def hopf_solve(A: np.ndarray, kappa: float, B: np.ndarray, C: np.ndarray) -> HopfSolution:
+    """V, G from the last two columns and W from the last two rows of M⁻¹ (one LU and one
+    inversion of the (n+2)² matrix: fewer LAPACK calls than four solves, the same numbers to
+    rounding)."""
     n = A.shape[0]
     A2 = np.einsum("ij,jk->ik", A, A)  # not BLAS: threaded gemm on an 8×8 costs ms under load
     A2.flat[::n + 1] += kappa
-    M = np.zeros((n + 2, n + 2))
-    M[:n, :n], M[:n, n:], M[n:, :n] = A2, B, C.T
+    M = np.empty((n + 2, n + 2))
+    M[:n, :n], M[:n, n:], M[n:, :n], M[n:, n:] = A2, B, C.T, 0.0
     lu, piv = _factor(M)
-    e = _units(n + 2)
-    # one right-hand side at a time: a multi-column solve goes through threaded BLAS-3
-    x = np.empty((n + 2, 2))
-    y = np.empty((n, 2))
-    for k in range(2):
-        x[:, k] = _dgetrs(lu, piv, e[n + k])[0]
-        y[:, k] = _dgetrs(lu, piv, e[n + k], trans=1)[0][:n]
-    return HopfSolution(x[:n], y, x[n:], A2)
-
-
-@cache
-def _units(m: int) -> np.ndarray:
-    """The unit vectors of length m (rows of the identity), read-only."""
-    e = np.eye(m)
-    e.flags.writeable = False
-    return e
+    inv, info = _dgetri(lu, piv)
+    if info != 0:
+        raise np.linalg.LinAlgError("singular bordered matrix")
+    return HopfSolution(inv[:n, n:], inv[n:, :n].T, inv[n:, n:], A2)
 
 
 def _factor(M: np.ndarray):
@@ -95,7 +86,20 @@ def hopf_borders(A: np.ndarray, kappa: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 def orthonormal(V: np.ndarray) -> np.ndarray:
-    """An orthonormal basis of the columns of V (n×2), keeping their orientation (QR with a
-    positive diagonal)."""
+    """An orthonormal basis of the two columns of V (n×2), keeping their orientation: the Q of
+    V = QR with a positive diagonal, by Gram–Schmidt with one reorthogonalisation (a few vector
+    operations instead of a Householder QR; that one where a column is zero or they are dependent)."""
+    a, b = V[:, 0], V[:, 1]
+    na = math.sqrt(a.dot(a))
+    if na > 0.0:
+        q0 = a / na
+        r = b - q0.dot(b) * q0
+        r -= q0.dot(r) * q0  # twice is enough (Kahan): orthogonal to rounding however close a and b
+        nr = math.sqrt(r.dot(r))
+        if nr > 1e-12 * math.sqrt(b.dot(b)) and math.isfinite(nr):
+            Q = np.empty((V.shape[0], 2))
+            Q[:, 0] = q0
+            Q[:, 1] = r / nr
+            return Q
     Q, R = np.linalg.qr(V)
     return Q * np.sign(np.where(np.diag(R) == 0.0, 1.0, np.diag(R)))

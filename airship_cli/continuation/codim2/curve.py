@@ -103,9 +103,7 @@ def continue_hopf_curve(problem: TwoParameterProblem, u, p1: float, p2: float, o
     branches: list[Branch] = []
     remaining = st.max_points
     while remaining > 1 and len(branches) < MAX_SEGMENTS:
-        events = [Event("BT", lambda U, p: float(U[-1]), kind="BT", stop=True),
-                  Event("ZH", system.zero_hopf_test, kind="ZH"),
-                  Event("HH", system.double_hopf_test, kind="HH"),
+        events = [Event("BT", lambda U, p: float(U[-1]), kind="BT", stop=True), *system.spectrum_events(),
                   Event("off_hopf_set", system.off_curve_test, kind="END", stop=True)]
         if U0[-1] > 0.0:
             system.last_l1 = 0.0

@@ -54,6 +54,11 @@ class MultilinearForms:
         exact = self.ev.derivative(self.X, vectors)
         if exact is not None:
             return exact
+        if len(vectors) == 2 and vectors[0] is vectors[1] and not np.iscomplexobj(vectors[0]):
+            # B(v, v) of a real v (the fold's cusp test at every point) is the second directional
+            # derivative: the polarisation's other direction is 0 and its scalings are powers of
+            # two (the same stencil points; one column instead of two)
+            return self.directional(np.asarray(vectors[0], dtype=float)[:, None], 2)[:, 0].astype(complex)
         parts = [(np.real(v).astype(float), np.imag(v).astype(float)) for v in vectors]
         total = np.zeros(self.ev.N, dtype=complex)
         real_sets, factors = [], []

@@ -10,12 +10,13 @@ those derivatives and q, p from the bordered planes (:mod:`.plane`), no eigen-so
 
 from __future__ import annotations
 
-import itertools
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..normal_form import first_lyapunov
+from ..settings import Event
 from . import spectrum
 from .augmented import AugmentedSystem
 from .bordered import HopfSolution, hopf_borders, hopf_solve, orthonormal
@@ -25,6 +26,22 @@ from .plane import first_lyapunov_in_plane, plane_eigenvectors
 from .problem import TwoParameterEvaluator
 
 ENTRIES = ((0, 0), (0, 1), (1, 0), (1, 1))
+# the pairs of ENTRIES in one column j of G: both equations differentiate A along v_j and A v_j only
+SHARED_COLUMN_PAIRS = ((0, 2), (1, 3))
+
+
+@dataclass(frozen=True, eq=False)
+class RestSpectrumEvent(Event):
+    """An event on the eigenvalues of the state block other than the critical pair: ``function``
+    at the location's trial points, ``of_rest`` of :meth:`HopfSystem.recorded_rest` (the engine's
+    eigenvalues) at its analysed points: the same value without a second eigen-solve."""
+
+    system: HopfSystem | None = None
+    of_rest: Callable[[np.ndarray], float] | None = None
+
+    def evaluate(self, rec, loc) -> float:
+        return float(self.of_rest(self.system.recorded_rest(rec))) - self.value
+
 OFF_CURVE_TOL = 1e-6
 
 
@@ -64,8 +81,11 @@ class HopfPoint:
 class HopfSystem(AugmentedSystem):
     """Hopf points of the state block continued in (p1, p2), carrying κ = ω².
 
-    The two entries of G used as equations are those (of the six pairs) that make the extended
-    Jacobian best conditioned at the start, as MATCONT chooses its indices once. The borders are
+    The two entries of G used as equations are one column of G, g_0j and g_1j: of the two
+    columns, the one that makes the extended Jacobian best conditioned at the start (as MATCONT
+    chooses its indices once). Both rows of the Jacobian then differentiate A along the same v_j
+    and A v_j: two directions, four Jacobians per point (any two entries would need up to four
+    directions). The borders are
     replaced by orthonormal bases of W and V at every accepted point (:meth:`adapt`).
     """
 
@@ -77,7 +97,7 @@ class HopfSystem(AugmentedSystem):
         self.extra_scales = (max(omega * omega, 1e-12),)
         A = ev.jacobian(X0)[:self.n, :self.n]
         self.B, self.C = hopf_borders(A, omega * omega)
-        self.entries = ENTRIES[0], ENTRIES[3]
+        self.entries = ENTRIES[0], ENTRIES[2]
         self.last_l1 = 0.0
         # l1 from the Jacobian's derivatives needs Jacobians exact to rounding (second differences)
         self._l1_in_plane = ev.exact_jacobian and ev.problem.derivative is None
@@ -165,7 +185,7 @@ class HopfSystem(AugmentedSystem):
         full = self._full_jacobian(U, p2, ENTRIES)
         N = self.N
         best, score = None, -1.0
-        for a, b in itertools.combinations(range(4), 2):
+        for a, b in SHARED_COLUMN_PAIRS:
             rows = np.vstack([full[:N], full[N + a], full[N + b]])
             s = np.linalg.svd(rows, compute_uv=False)[-1] / max(1e-300, np.abs(rows).max())
             if s > score:
@@ -197,6 +217,15 @@ class HopfSystem(AugmentedSystem):
             pt.rest = spectrum.rest(pt.A, pt.kappa)
         return pt.rest
 
+    def recorded_rest(self, rec) -> np.ndarray:
+        """:meth:`rest_spectrum` at an analysed engine point from the eigenvalues the engine
+        computed there (those of the same state block): no eigen-solve of its own."""
+        X = rec.X
+        pt = self.at(X[:-1], float(X[-1]))
+        if pt.rest is None:
+            pt.rest = spectrum.rest_of(rec.eigenvalues, pt.kappa)
+        return pt.rest
+
     def zero_hopf_test(self, U: np.ndarray, p2: float) -> float:
         """Product of the eigenvalues other than the critical pair: zero where one of them is 0."""
         return spectrum.rest_product(self.rest_spectrum(U, p2))
@@ -205,6 +234,13 @@ class HopfSystem(AugmentedSystem):
         """Bialternate product of the other eigenvalues, ∏(μi + μj): zero where another pair is
         ±iω2 (or, spuriously, where two other real eigenvalues sum to 0, filtered later)."""
         return spectrum.pair_sum_product(self.rest_spectrum(U, p2))
+
+    def spectrum_events(self) -> list[Event]:
+        """The ZH and HH events, evaluated at the engine's points from its eigenvalues."""
+        return [RestSpectrumEvent("ZH", self.zero_hopf_test, kind="ZH", system=self,
+                                  of_rest=spectrum.rest_product),
+                RestSpectrumEvent("HH", self.double_hopf_test, kind="HH", system=self,
+                                  of_rest=spectrum.pair_sum_product)]
 
     def lyapunov_test(self, U: np.ndarray, p2: float) -> float:
         """First Lyapunov coefficient l1 (zero at a generalized Hopf point). Where κ ≤ 0 (past a

@@ -41,11 +41,21 @@ def solve2(G: np.ndarray, R: np.ndarray) -> np.ndarray:
     return np.array([[g11, -g01], [-g10, g00]]) @ R / det
 
 
+def _restriction(V: np.ndarray, AV: np.ndarray) -> tuple[float, float, float, float]:
+    """The entries r00, r01, r10, r11 of R = (VᵀV)⁻¹VᵀAV (Cramer's rule on Python floats)."""
+    (g00, g01), (g10, g11) = (V.T @ V).tolist()
+    (h00, h01), (h10, h11) = (V.T @ AV).tolist()
+    det = g00 * g11 - g01 * g10
+    if not abs(det) > 0.0:
+        raise np.linalg.LinAlgError("degenerate plane")
+    return ((g11 * h00 - g01 * h10) / det, (g11 * h01 - g01 * h11) / det,
+            (g00 * h10 - g10 * h00) / det, (g00 * h11 - g10 * h01) / det)
+
+
 def _eigenvector_in_plane(V: np.ndarray, AV: np.ndarray, conjugate: bool):
     """(μ, x): the eigenvalue with Im μ > 0 (its conjugate with ``conjugate``) of the 2×2
     restriction R = (VᵀV)⁻¹VᵀAV and x = V c, R c = μ c; None when R has real eigenvalues."""
-    R = solve2(V.T @ V, V.T @ AV).tolist()
-    (r00, r01), (r10, r11) = R
+    r00, r01, r10, r11 = _restriction(V, AV)
     half = 0.5 * (r00 + r11)
     disc = r00 * r11 - r01 * r10 - half * half
     if not disc > 0.0:
@@ -87,5 +97,7 @@ def first_lyapunov_in_plane(A: np.ndarray, omega: float, q: np.ndarray, p: np.nd
     shifted = -A.astype(complex)
     shifted.flat[::n + 1] += 2j * omega
     h20 = _solve(shifted, b_qq)
-    value = np.vdot(p, c_qqqbar) - 2.0 * np.vdot(p, Bq @ h11) + np.vdot(p, np.conj(Bq) @ h20)
+    pc = np.conj(p)
+    pB = pc @ Bq                                 # p̄ᵀB(q, ·), and p̄ᵀB(q̄, ·) = conj(pᵀB(q, ·))
+    value = pc @ c_qqqbar - 2.0 * (pB @ h11) + np.conj(p @ Bq) @ h20
     return float(value.real / (2.0 * omega))

@@ -11,7 +11,11 @@ import numpy as np
 def rest(A: np.ndarray, kappa: float, count: int = 2) -> np.ndarray:
     """The eigenvalues of A without the ``count`` whose μ² + κ is smallest (for κ = ω² > 0 the
     pair ±iω, for κ < 0 the neutral-saddle pair ±√−κ; count = 1, κ = 0: the zero eigenvalue)."""
-    mu = np.linalg.eigvals(A)
+    return rest_of(np.linalg.eigvals(A), kappa, count)
+
+
+def rest_of(mu: np.ndarray, kappa: float, count: int = 2) -> np.ndarray:
+    """:func:`rest` from the eigenvalues ``mu`` of A (e.g. the engine's, at an analysed point)."""
     order = np.argsort(np.abs(mu * mu + kappa), kind="stable")
     return mu[order[count:]]
 
