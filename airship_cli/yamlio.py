@@ -251,7 +251,8 @@ def _key_path(prefix: KeyPath, loc: tuple, doc: YamlDocument) -> KeyPath:
     path: KeyPath = tuple(prefix)
     for i, part in enumerate(loc):
         absent = isinstance(part, str) and (*path, part) not in doc.lines
-        tag = isinstance(part, str) and (part.startswith("function-") or "[" in part or part.lower() in _TYPE_TAGS)
+        tag = isinstance(part, str) and (part.startswith("function-") or "[" in part or part.lower() in _TYPE_TAGS
+                                         or part[:1].isupper())   # a union member's class name (RangeSpec)
         if absent and (tag or i < len(loc) - 1):   # a missing key may only be the last part
             continue
         path = (*path, part)

@@ -22,10 +22,10 @@ import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
 
 from airship_cli.errors import ScenarioError
 from airship_cli.yamlio import YamlDocument, load_yaml, validate_document
@@ -61,6 +61,26 @@ class ValuesSpec(BaseModel):
     values: list[Any] = Field(min_length=1)
 
 
+def _vary_kind(value: Any) -> str | None:
+    """Which form a ``vary`` entry is written in, so that only that form's error is reported (an untagged
+    union reported the plain list's "Input should be a valid list" for a range with ``step: 0``)."""
+    if isinstance(value, RangeSpec | ValuesSpec):
+        return type(value).__name__
+    if isinstance(value, dict):
+        return "ValuesSpec" if "values" in value else "RangeSpec"
+    return "list" if isinstance(value, list) else None
+
+
+VaryEntry = Annotated[
+    Annotated[list[Any], Tag("list")]
+    | Annotated[RangeSpec, Tag("RangeSpec")]
+    | Annotated[ValuesSpec, Tag("ValuesSpec")],
+    Discriminator(_vary_kind, custom_error_type="vary_form",
+                  custom_error_message="expected a list of values, {values: [...]}, or a range "
+                                       "{from: a, to: b, step: h} or {from: a, to: b, num: n}"),
+]
+
+
 class SweepSpec(BaseModel):
     """A whole sweep file."""
 
@@ -68,7 +88,7 @@ class SweepSpec(BaseModel):
 
     base: str = Field(min_length=1)
     description: str = ""
-    vary: dict[str, list[Any] | RangeSpec | ValuesSpec] = Field(min_length=1)
+    vary: dict[str, VaryEntry] = Field(min_length=1)
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from airship_cli.scenario.requests import claim_name, request_steps
 from airship_cli.scenario.scenario import Steps
-from airship_cli.units import split_key
+from airship_cli.units import allowed_keys, split_key
 
 SOURCE = re.compile(r"^(?:(?P<branch>[A-Za-z0-9_]+):)?(?:(?P<kind>LP|H)(?P<number>[1-9][0-9]*)?|SAT (?P<event>\S+))$")
 
@@ -88,5 +88,10 @@ def _check_parameter(spec, parameter, names, key: str, path, check) -> None:
     if parsed is None or parsed[0] == parameter.quantity.name or (
             parsed[0] in ("density", "altitude") and parameter.kind in ("density", "altitude")):
         allowed = sorted({*fixed, "density", "altitude", *constrained} - {parameter.quantity.name})
+        if key in allowed or key.rpartition("_")[0] in allowed:   # a right name with no or a wrong unit
+            name = key if key in allowed else key.rpartition("_")[0]
+            raise check.fail(path, f"'{key}' has no valid unit; write one of: "
+                             f"{', '.join(allowed_keys(name, known[name]))}")
+        spellings = ", ".join(k for name in allowed for k in allowed_keys(name, known[name]))
         raise check.fail(path, f"expected a fixed control, density, altitude or a constrained quantity other than "
-                         f"the continuation parameter, with its unit (one of: {', '.join(allowed)}), got '{key}'")
+                         f"the continuation parameter, with its unit (one of: {spellings}), got '{key}'")

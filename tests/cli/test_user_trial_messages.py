@@ -1,0 +1,69 @@
+"""Messages a new user found wrong or misleading (the user trial, engineer M's items)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from airship_cli.batch.plan import plan_batch
+from airship_cli.errors import InputError, ScenarioError
+from airship_cli.resources import scenarios_dir
+from airship_cli.scenario.build import scenario_from_text
+
+
+def test_a_closed_pipe_ends_quietly_with_the_sigpipe_exit_code_not_an_internal_error():
+    """``airship info -v | head -3``: the reader leaves before the writer is done; that is no bug."""
+    env = dict(os.environ, AIRSHIP_DEBUG="")
+    proc = subprocess.Popen([sys.executable, "-m", "airship_cli", "info", "-v"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, env=env)
+    proc.stdout.close()          # the reader is gone before the first line is written
+    err = proc.stderr.read().decode()
+    proc.stderr.close()
+    assert proc.wait(timeout=60) == 141, err
+    assert "internal error" not in err and "BrokenPipe" not in err and "Exception ignored" not in err, err
+
+
+@pytest.mark.parametrize("entry, says", [
+    ("{from: -2, to: 2, step: 0}", "'step' must be non-zero and point from 'from' towards 'to'"),
+    ("{from: -2, to: 2}", "give exactly one of 'step' or 'num'"),
+    ("{values: []}", "at least 1 item"),
+    ("3", "expected a list of values, {values: [...]}, or a range {from: a, to: b, step: h}"),
+])
+def test_a_bad_sweep_range_says_what_the_range_form_expects_not_valid_list(tmp_path, entry, says):
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text(f"base: {scenarios_dir() / 'level_turn.yaml'}\nvary:\n  constraints.gamma_deg: {entry}\n")
+    with pytest.raises(InputError) as exc:
+        plan_batch([sweep])
+    assert says in str(exc.value) and "valid list" not in str(exc.value)
+    assert exc.value.key.startswith("vary.constraints.gamma_deg") and "Spec" not in exc.value.key
+    assert exc.value.line == 3
+
+
+LT15_RHO = """name: lt15_rho
+vehicle: stratospheric_gertler
+condition: {density_kgpm3: 0.09, controls: {tilt_deg: 0.0}}
+continuation: {parameter: elevator_deg, start: 18.0, range: [-2.0, 30.0]}
+constraints: {gamma_deg: 0.0, beta_deg: -15.0, phi_deg: 0.0}
+free: [throttle, rudder, aileron]
+curves:
+  - {from: H, parameter: PARAM, range: [0.05, 0.25]}
+"""
+
+
+def test_a_curve_parameter_without_its_unit_is_told_the_spellings_with_units():
+    with pytest.raises(ScenarioError) as exc:
+        scenario_from_text(LT15_RHO.replace("PARAM", "density"))
+    assert "'density' has no valid unit; write one of: density_kgpm3" in str(exc.value)
+    assert exc.value.key == "curves[0].parameter" and exc.value.line == 8
+
+
+def test_an_unknown_curve_parameter_lists_every_accepted_spelling_with_its_unit():
+    with pytest.raises(ScenarioError) as exc:
+        scenario_from_text(LT15_RHO.replace("PARAM", "dens"))
+    listed = str(exc.value).partition("(one of: ")[2].partition(")")[0].split(", ")
+    assert {"density_kgpm3", "altitude_m", "altitude_km", "beta_deg", "tilt_deg", "gamma_rad"} <= set(listed)
+    assert "density" not in listed and "beta" not in listed and "elevator_deg" not in listed
+    scenario_from_text(LT15_RHO.replace("PARAM", listed[0]).replace("[0.05, 0.25]", "[100, 200]"))  # accepted
