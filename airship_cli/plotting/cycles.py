@@ -20,6 +20,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from airship_cli.plotting.curves import fitting_legend
+from airship_cli.plotting.framing import frame_window
 from airship_cli.plotting.style import (
     INFEASIBLE_COLOR,
     LINE_WIDTH,
@@ -100,11 +101,12 @@ def amplitude_figure(record, trims, title: str) -> Figure:
             ax.plot(display_values(hopf.parameter, trims.parameter_unit),
                     display_values(hopf.states[trim_index], unit), hopf_mark, color=hopf_colour, ms=8,
                     mec="black", mew=0.8, zorder=5)
+        frame_window(ax, px_cycles)   # the cycles and the branch around them, not the whole branch
         if trim_index is not None and eq is not None:
             _faint(ax, px_trims, display_values(trims.states[:, trim_index], unit))
         ax.set_xlabel(axis_label(b.parameter_name, record.parameter_unit, symbols))
         ax.set_ylabel(axis_label(name, unit, symbols))
-    fitting_legend(fig, _amplitude_handles(record, eq is not None, hopf))
+    fitting_legend(fig, _amplitude_handles(record, eq is not None, hopf, symbols))
     return fig
 
 
@@ -122,18 +124,19 @@ def hopf_point(record, trims):
     return hopfs[number - 1] if 0 < number <= len(hopfs) else None
 
 
-def _amplitude_handles(record, with_equilibria: bool, hopf) -> list[Line2D]:
+def _amplitude_handles(record, with_equilibria: bool, hopf, airship: bool) -> list[Line2D]:
     """The legend of the amplitude figure: what each line style, colour and marker is."""
     lines = []
     if with_equilibria:
         lines += [Line2D([], [], color=EQUILIBRIA_COLOR, ls=STABLE_STYLE,
-                         label="equilibria at the Hopf controls, stable"),
+                         label="equilibria at the Hopf controls, stable" if airship else "equilibria, stable"),
                   Line2D([], [], color=EQUILIBRIA_COLOR, ls=UNSTABLE_STYLE, label="… unstable")]
     lines += [Line2D([], [], color=CYCLE_COLOR, ls=STABLE_STYLE, label="cycles: max and min, stable"),
               Line2D([], [], color=CYCLE_COLOR, ls=UNSTABLE_STYLE, label="… unstable"),
               Line2D([], [], color=INFEASIBLE_COLOR, ls=STABLE_STYLE, label="… infeasible")]
-    lines.append(Line2D([], [], color=color(0), alpha=1.0 if not with_equilibria else 0.35, lw=LINE_WIDTH,
-                        label="constrained trims" + (" (controls vary)" if with_equilibria else "")))
+    if airship or not with_equilibria:   # a generic model's branch is its equilibria: drawn once
+        lines.append(Line2D([], [], color=color(0), alpha=1.0 if not with_equilibria else 0.35, lw=LINE_WIDTH,
+                            label="constrained trims" + (" (controls vary)" if with_equilibria else "")))
     if hopf is not None:
         mark, colour = point_style("H")
         lines.append(Line2D([], [], ls="none", marker=mark, color=colour, mec="black", mew=0.8, ms=8,
