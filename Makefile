@@ -6,7 +6,7 @@ STAMP_RUN := $(VENV)/.installed-run
 STAMP_DEV := $(VENV)/.installed-dev
 OUT ?= results
 
-.PHONY: demo test bench lint clean install dev paper batch batch-expected regress regress-update
+.PHONY: demo test bench lint clean install dev kernels paper batch batch-expected regress regress-update
 
 $(BIN)/python:
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "need $(PYTHON) on PATH (or make PYTHON=python3)"; exit 1; }
@@ -21,8 +21,15 @@ $(STAMP_DEV): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	@touch $@ $(STAMP_RUN)
 
-install: $(STAMP_RUN)
-dev: $(STAMP_DEV)
+install: $(STAMP_RUN) kernels
+dev: $(STAMP_DEV) kernels
+
+## The kernels compiled ahead of time for the current sources (airship_cli/kernels/_aot_<hash>*.so: about a
+## minute after a kernel source changed, an instant check otherwise); the CLI then starts without numba.
+## Without a C compiler the kernels stay just in time (numba's on-disk cache): that does not stop a target.
+kernels: | $(STAMP_RUN)
+	@$(BIN)/python -m airship_cli.kernels.build || echo "kernels: staying just in time"
+demo test bench paper batch batch-expected regress regress-update: kernels
 
 CONTINUATIONS := straight_level level_turn ascend_min_time ascend_helical ascend_speed descend_speed descend_helical
 EXAMPLES := lorenz lorenz_trivial brusselator

@@ -1,16 +1,23 @@
-"""Wall time of the commands as a user runs them (fresh processes, warm compiled cache), each as a ratio
-to the floor measured in the same run: python + numpy + numba import + one call of a cached compiled
-function (numba builds its compiler's target context on the first call, cached or not), what no command
-that runs the compiled model can beat. `python -c "import numpy"` is shown for scale.
+"""Wall time of the commands as a user runs them (fresh processes, warm caches), with the ahead-of-time
+kernels (AOT, ``make install`` builds them) and with numba's just-in-time kernels (JIT, its on-disk cache
+warm; ``AIRSHIP_KERNELS=jit``), as ratios measured in the same run:
 
-Targets of issue 14: `airship --help` <= 0.25 s, `airship continue scenarios/level_turn.yaml` <= 0.6 s,
-`airship simulate scenarios/ascend.yaml` <= 1.5 s. Best of a few runs of the wall time, and the CPU
-time of the child (user + system), which on the shared machine is the better estimate of an unloaded run.
+- to the floor: python + the imports no command that writes a result avoids (numpy, h5py, pydantic, typer,
+  rich.table);
+- JIT / AOT of the same command.
+
+The JIT floor (the floor + numba + one cached compiled call: numba builds its target context on the
+first call, cached or not) shows what the JIT path cannot beat. Targets of issue 14: `airship --help`
+<= 0.25 s, `airship continue scenarios/level_turn.yaml` <= 0.6 s, `airship simulate scenarios/ascend.yaml`
+<= 1.5 s. Medians of a few runs of the wall time and of the child's CPU time (user + system), which on
+the shared machine is the better estimate of an unloaded run; the load average is printed.
 """
 
 from __future__ import annotations
 
+import os
 import resource
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -19,7 +26,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 REPEATS = 5
-FLOOR = "import numba; from airship_cli.model.atmosphere import isa_density; isa_density(0.0)"
+FLOOR = "import numpy, h5py, pydantic, typer, rich.table"
+JIT_FLOOR = FLOOR + "; import numba; from airship_cli.model.atmosphere import isa_density; isa_density(0.0)"
 
 
 def _children_cpu() -> float:
@@ -27,40 +35,57 @@ def _children_cpu() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
-def _best(argv: list[str], repeats: int = REPEATS) -> tuple[float, float]:
-    """(best wall s, best CPU s) of a fresh process running ``argv``."""
-    subprocess.run(argv, check=False, capture_output=True)      # warm the compiled cache and the OS
-    wall = cpu = float("inf")
+def _median(argv: list[str], env: dict, repeats: int) -> tuple[float, float]:
+    """(median wall s, median CPU s) of a fresh process running ``argv``."""
+    subprocess.run(argv, check=False, capture_output=True, env=env)     # warm the caches and the OS
+    walls, cpus = [], []
     for _ in range(repeats):
         started, cpu0 = time.perf_counter(), _children_cpu()
-        subprocess.run(argv, check=False, capture_output=True)
-        wall = min(wall, time.perf_counter() - started)
-        cpu = min(cpu, _children_cpu() - cpu0)
-    return wall, cpu
+        subprocess.run(argv, check=False, capture_output=True, env=env)
+        walls.append(time.perf_counter() - started)
+        cpus.append(_children_cpu() - cpu0)
+    return statistics.median(walls), statistics.median(cpus)
+
+
+def _kernels_in_use(env: dict) -> str:
+    code = "from airship_cli.kernels.loader import selection; print(selection().path)"
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env).stdout.strip()
+
+
+def _cases(airship: str, out: str) -> list[tuple[str, list[str], float | None, bool]]:
+    """(name, argv, target s, compare AOT with JIT)."""
+    scenarios = ROOT / "scenarios"
+    return [
+        ("python -c 'import numpy'", [sys.executable, "-c", "import numpy"], None, False),
+        ("JIT floor: + numba + 1 cached call", [sys.executable, "-c", JIT_FLOOR], None, False),
+        ("airship --help", [airship, "--help"], 0.25, False),
+        ("airship validate level_turn", [airship, "validate", str(scenarios / "level_turn.yaml")], None, True),
+        ("airship continue level_turn", [airship, "continue", str(scenarios / "level_turn.yaml"), "-o", out,
+                                         "--overwrite", "-q"], 0.6, True),
+        ("airship simulate ascend", [airship, "simulate", str(scenarios / "ascend.yaml"), "-o", out,
+                                     "--overwrite", "-q"], 1.5, True),
+    ]
 
 
 def main() -> None:
     airship = str(Path(sys.executable).with_name("airship"))
-    scenarios = ROOT / "scenarios"
+    aot_env = {**os.environ, "AIRSHIP_KERNELS": "auto"}
+    jit_env = {**os.environ, "AIRSHIP_KERNELS": "jit"}
+    print(f"load average {os.getloadavg()[0]:.2f}; kernels by default: {_kernels_in_use(aot_env)}")
     with tempfile.TemporaryDirectory() as tmp:
-        out = str(Path(tmp) / "out.h5")
-        cases = [
-            ("floor: numpy+numba+1 cached call", [sys.executable, "-c", FLOOR], None),
-            ("python -c 'import numpy'", [sys.executable, "-c", "import numpy"], None),
-            ("airship --help", [airship, "--help"], 0.25),
-            ("airship validate level_turn", [airship, "validate", str(scenarios / "level_turn.yaml")], None),
-            ("airship continue level_turn", [airship, "continue", str(scenarios / "level_turn.yaml"), "-o", out,
-                                             "--overwrite", "-q"], 0.6),
-            ("airship simulate ascend", [airship, "simulate", str(scenarios / "ascend.yaml"), "-o", out,
-                                         "--overwrite", "-q"], 1.5),
-        ]
-        floor = None
-        print(f"{'command':34s} {'wall s':>7s} {'CPU s':>7s} {'CPU x floor':>12s} {'target s':>9s}")
-        for name, argv, target in cases:
-            wall, cpu = _best(argv, 3 if "simulate" in name else REPEATS)
-            floor = floor or cpu
+        floor_wall, floor = _median([sys.executable, "-c", FLOOR], aot_env, REPEATS)
+        print(f"floor: {FLOOR!r}: {floor_wall:.3f} s wall, {floor:.3f} s CPU")
+        print(f"{'command':36s} {'kernels':>7s} {'wall s':>7s} {'CPU s':>7s} {'x floor':>8s} {'JIT/AOT':>8s} "
+              f"{'target s':>9s}")
+        for name, argv, target, compare in _cases(airship, str(Path(tmp) / "out.h5")):
+            repeats = 3 if "simulate" in name else REPEATS
+            wall, cpu = _median(argv, aot_env, repeats)
             mark = "" if target is None else f"{target:9.2f} {'ok' if cpu <= target else 'MISSED'} (CPU)"
-            print(f"{name:34s} {wall:7.3f} {cpu:7.3f} {cpu / floor:12.2f} {mark}")
+            label = "AOT" if compare else "-"
+            print(f"{name:36s} {label:>7s} {wall:7.3f} {cpu:7.3f} {cpu / floor:8.2f} {'':>8s} {mark}")
+            if compare:
+                jwall, jcpu = _median(argv, jit_env, repeats)
+                print(f"{'':36s} {'JIT':>7s} {jwall:7.3f} {jcpu:7.3f} {jcpu / floor:8.2f} {jcpu / cpu:8.2f}")
 
 
 if __name__ == "__main__":

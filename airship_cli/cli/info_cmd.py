@@ -17,7 +17,8 @@ def info(
     quiet: Annotated[bool, typer.Option("-q", "--quiet", help="Print only the version.")] = False,
     verbose: VerboseOption = False,
 ) -> None:
-    """Print the version and the shipped scenarios and vehicles."""
+    """Print the version, the compiled kernels in use and the shipped scenarios and vehicles."""
+    from airship_cli.kernels.loader import describe
     from airship_cli.resources import scenarios_dir, shipped_scenarios, shipped_vehicles
 
     check_verbosity(verbose, quiet)
@@ -26,5 +27,7 @@ def info(
         return
     if verbose:
         typer.echo(f"installed in {Path(__file__).resolve().parents[1]}")
+    path, why = describe()
+    typer.echo(f"kernels: {path} ({why})")
     typer.echo("vehicles: " + (", ".join(shipped_vehicles()) or "(none)"))
     typer.echo(f"scenarios (in {scenarios_dir()}): " + (", ".join(shipped_scenarios()) or "(none)"))

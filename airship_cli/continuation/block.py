@@ -12,8 +12,8 @@ points are the longest converged prefix whose successive tangents turn less than
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import lapack
 
+from ..kernels.lapack import lapack  # scipy.linalg.lapack's routines, without importing scipy.linalg
 from .locate import Locator, PointRecord
 from .newton import SAFETY, factor_bordered
 from .problem import Evaluator

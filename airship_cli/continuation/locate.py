@@ -13,8 +13,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import lapack
 
+from ..kernels.lapack import lapack  # scipy.linalg.lapack's routines, without importing scipy.linalg
 from . import testfunctions as tf
 from .detectors import Candidate
 from .newton import factor_bordered, residual_ratio, tangent_from_factors

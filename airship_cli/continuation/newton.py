@@ -9,9 +9,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.linalg import lapack
 
 from ..errors import ConvergenceError
+from ..kernels.lapack import lapack  # scipy.linalg.lapack's routines, without importing scipy.linalg
 from .problem import Evaluator, Problem
 from .result import CorrectionInfo
 from .settings import ContinuationSettings

@@ -12,9 +12,8 @@ import math
 from collections.abc import Callable
 
 import numpy as np
-import scipy.linalg as sla
-from scipy.linalg import lapack
 
+from ..kernels.lapack import lapack  # scipy.linalg.lapack's routines, without importing scipy.linalg
 from .problem import Evaluator
 
 _EPS = np.finfo(float).eps
@@ -144,6 +143,8 @@ def hopf_eigenvectors(a: np.ndarray, omega: float) -> tuple[np.ndarray, np.ndarr
         c = np.vdot(p, q)
     residual = np.linalg.norm(a @ q - 1j * omega * q) if np.all(np.isfinite(q)) else np.inf
     if not (np.all(np.isfinite(p)) and abs(c) > 1e-12 and residual <= 1e-6 * max(1.0, omega)):
+        import scipy.linalg as sla  # the rare fallback only: scipy.linalg takes 0.25-0.5 s to import
+
         w, vl, vr = sla.eig(a, left=True, right=True, check_finite=False)
         k = int(np.argmin(np.abs(w - 1j * omega)))
         q = vr[:, k] / np.linalg.norm(vr[:, k])

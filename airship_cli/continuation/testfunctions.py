@@ -20,7 +20,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.linalg import lapack
+
+from ..kernels.lapack import lapack  # scipy.linalg.lapack's routines, without importing scipy.linalg
 
 _dgeev = lapack.dgeev
 _count_nonzero = np.count_nonzero

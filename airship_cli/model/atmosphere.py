@@ -1,7 +1,7 @@
 """US Standard Atmosphere 1976 (= ISA below 32 km), 0 to 86 km geometric altitude, and its inverse.
 
 All functions are vectorised over numpy arrays and take/return SI units. The formulas of one point are
-:func:`isa_point`, compiled by numba on first use (so that importing the constants loads no compiler):
+:func:`isa_point`, compiled on first use (so that importing the constants loads no compiler):
 the simulator's :func:`isa_density` and the loop of :func:`isa` over arrays. Altitudes are *geometric*
 (height above mean sea level, as in the standard's tables); :func:`geopotential_altitude` converts.
 Out-of-range inputs raise ``ValueError``.
@@ -12,6 +12,9 @@ from __future__ import annotations
 from functools import cache
 
 import numpy as np
+
+from airship_cli.kernels.loader import kernel
+from airship_cli.kernels.marks import jitable
 
 G0_MPS2 = 9.80665
 R_AIR_JPKGK = 8.31432 / 0.0289644          # US76 R*/M0 = 287.0531 J/(kg K)
@@ -55,6 +58,7 @@ def geometric_altitude(geopotential_m):
     return EARTH_RADIUS_M * h / (EARTH_RADIUS_M - h)
 
 
+@jitable
 def isa_point(altitude_m):
     """(temperature [K], pressure [Pa], density [kg/m^3]) at one geometric altitude [m] (no range check)."""
     h = EARTH_RADIUS_M * altitude_m / (EARTH_RADIUS_M + altitude_m)
@@ -82,12 +86,9 @@ def _density_point(altitude_m):
 
 @cache
 def compiled():
-    """(density of one altitude, the (3, n) loop over altitudes), compiled with numba's on-disk cache."""
-    from numba import njit
-    from numba.extending import register_jitable
-
-    register_jitable(isa_point)
-    return njit(cache=True)(_density_point), njit(cache=True)(_isa_points)
+    """(density of one altitude, the (3, n) loop over altitudes), compiled (ahead of time, or by numba
+    with its on-disk cache) on first use."""
+    return kernel(_density_point), kernel(_isa_points)
 
 
 def isa_density(altitude_m: float) -> float:

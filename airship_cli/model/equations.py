@@ -4,13 +4,14 @@ Every formula of the flight dynamics lives in this file, in a form that runs two
 
 - as plain Python on numpy arrays (broadcasting; complex values for the complex step): the
   *reference* path, reached through :mod:`airship_cli.model.aero` and :mod:`airship_cli.model.dynamics`;
-- compiled by numba (``register_jitable`` bodies inlined into the ``njit(cache=True)`` entry points at
-  the end of the file), one point at a time inside batched loops: the path the continuation, the
-  stability analysis, calibration and the simulator use.
+- compiled (the ``jitable`` bodies inlined into the ``kernel`` entry points at the end of the file), one
+  point at a time inside batched loops: the path the continuation, the stability analysis, calibration
+  and the simulator use; ahead of time or by numba just in time (:mod:`airship_cli.kernels`).
 
 The vehicle enters as one float vector (:func:`pack`, the fields of :class:`~airship_cli.model.params.Params`
 in order; flags as 0.0/1.0). The entry points live in this file too, so that numba's on-disk cache
-(keyed on this file's time stamp) is rebuilt whenever an equation changes.
+(keyed on this file's time stamp) is rebuilt whenever an equation changes; the ahead-of-time module is
+keyed on a hash of this file and the others compiled in.
 
 Air-relative flow (gusts, turbulence) is an input: ``gusted`` and the body-axis air velocity
 ``(u_g, v_g, w_g)``; the aerodynamic forces are evaluated at the relative flow ``body velocity − gust``
@@ -28,9 +29,9 @@ from dataclasses import fields
 from functools import lru_cache
 
 import numpy as np
-from numba import njit, types
-from numba.extending import overload, register_jitable
 
+from airship_cli.kernels.loader import kernel
+from airship_cli.kernels.marks import jitable, overloads
 from airship_cli.model.names import N_CONTROLS, N_INPUTS, N_STATES  # noqa: F401 (eq.N_CONTROLS: the table's)
 from airship_cli.model.params import AERO_DERIVATIVES, Params
 
@@ -96,8 +97,10 @@ def cosine(x):
     return np.cos(x)
 
 
-@overload(sine)
+@overloads(sine)
 def _sine(x):
+    from numba import types  # compile time only
+
     if isinstance(x, types.Complex):
         def impl(x):
             y = x.imag
@@ -108,8 +111,10 @@ def _sine(x):
     return lambda x: np.sin(x)
 
 
-@overload(cosine)
+@overloads(cosine)
 def _cosine(x):
+    from numba import types  # compile time only
+
     if isinstance(x, types.Complex):
         def impl(x):
             y = x.imag
@@ -123,13 +128,13 @@ def _cosine(x):
 # --- aerodynamics (paper Eqs. 10-16) -------------------------------------------------------------
 
 
-@register_jitable
+@jitable
 def cabs(x):
     """|x| for real x that also differentiates correctly under the complex step (x + ih)."""
     return x * np.sign(x.real)
 
 
-@register_jitable
+@jitable
 def coefficients(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
     """(C_D, C_Y, C_L, C_l, C_m, C_n) of the paper for the vehicle's kind of aerodynamic model."""
     if pv[KIND] == AERO_DERIVATIVES:
@@ -137,7 +142,7 @@ def coefficients(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
     return jones_delaurier(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder)
 
 
-@register_jitable
+@jitable
 def jones_delaurier(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
     """Hull (Munk potential term, viscous cross flow) + X-tail fins, body axes, then paper coefficients.
 
@@ -187,7 +192,7 @@ def jones_delaurier(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
             n_yaw * inv_sb)
 
 
-@register_jitable
+@jitable
 def per_fin(pv, alpha_f, beta_f, p, inv_v, elevator, aileron, rudder):
     """Fin-by-fin X tail: (up force, side force in the +β sense, rolling moment) of the four fins.
 
@@ -211,13 +216,13 @@ def per_fin(pv, alpha_f, beta_f, p, inv_v, elevator, aileron, rudder):
     return K * cg * (h1 + h2 - h3 - h4), K * sg * (h1 - h2 + h3 - h4), K * rf * (h1 + h2 + h3 + h4)
 
 
-@register_jitable
+@jitable
 def logistic(z):
     """1 / (1 + e^−z) (complex-step safe)."""
     return 1.0 / (1.0 + np.exp(-z))
 
 
-@register_jitable
+@jitable
 def fin_normal_force(pv, a):
     """Normal force of one fin per K = S_fin a_f η_f at its local incidence a [rad]: attached ½ sin 2a
     blended into the flat plate (C_N90/a_f) sin a past the stall angle a_s,
@@ -230,7 +235,7 @@ def fin_normal_force(pv, a):
     return attached * (0.5 * sine(2.0 * a)) + (1.0 - attached) * (pv[POST_STALL] * sine(a))
 
 
-@register_jitable
+@jitable
 def stalling_fins(pv, alpha_f, beta_f, p, inv_v, elevator, aileron, rudder):
     """Fin-by-fin X tail with stall and hull–fin interference (fins.model: per_fin_stall).
 
@@ -254,7 +259,7 @@ def stalling_fins(pv, alpha_f, beta_f, p, inv_v, elevator, aileron, rudder):
     return K * cg * (n1 + n2 - n3 - n4), K * sg * (n1 - n2 + n3 - n4), K * rf * (n1 + n2 + n3 + n4)
 
 
-@register_jitable
+@jitable
 def derivative_table(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
     """Linear stability and control derivatives with C_D = C_D0 + k_L C_L² + k_Y C_Y²."""
     half_inv_v = 0.5 / V
@@ -268,7 +273,7 @@ def derivative_table(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder):
     return c_drag, c_side, c_lift, c_roll, c_pitch, c_yaw
 
 
-@register_jitable
+@jitable
 def gusted_coefficients(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder, ug, vg, wg):
     """Coefficients (state's α, β, q̄) of the forces that the air-relative flow ``body velocity − gust``
     makes, and the relative airspeed (real states only)."""
@@ -287,7 +292,7 @@ def gusted_coefficients(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder, 
 # --- equations of motion (paper Eqs. 4-9, 17-22) -------------------------------------------------
 
 
-@register_jitable
+@jitable
 def thrust(pv, throttle, airspeed):
     """T = η·T_max, or in power mode T = η·P_m/V (Eq. 32, efficiency included in P_m)."""
     if pv[POWER_MODE] != 0.0:
@@ -295,7 +300,7 @@ def thrust(pv, throttle, airspeed):
     return throttle * pv[T_MAX]
 
 
-@register_jitable
+@jitable
 def wind_angles(alpha, beta, phi, theta):
     """(sin γ, cos γ sin μ, cos γ cos μ) from body attitude and flow angles (zero wind)."""
     sa, ca, sb, cb = sine(alpha), cosine(alpha), sine(beta), cosine(beta)
@@ -306,14 +311,14 @@ def wind_angles(alpha, beta, phi, theta):
     return sin_gamma, cg_smu, cg_cmu
 
 
-@register_jitable
+@jitable
 def rates(pv, V, alpha, beta, p, q, r, phi, theta, throttle, elevator, aileron, rudder, tilt, density):
     """ẋ of the 8 states (V, α, β, p, q, r, φ, θ) in still air, Eqs. 7-8 and 17-22."""
     coeffs = coefficients(pv, V, alpha, beta, p, q, r, elevator, aileron, rudder)
     return motion(pv, coeffs, thrust(pv, throttle, V), V, alpha, beta, p, q, r, phi, theta, tilt, density)
 
 
-@register_jitable
+@jitable
 def gusted_rates(pv, V, alpha, beta, p, q, r, phi, theta, throttle, elevator, aileron, rudder, tilt, density,
                  ug, vg, wg):
     """:func:`rates` with the aerodynamic forces (and the power-mode thrust) of the air-relative flow
@@ -322,7 +327,7 @@ def gusted_rates(pv, V, alpha, beta, p, q, r, phi, theta, throttle, elevator, ai
     return motion(pv, coeffs, thrust(pv, throttle, v_air), V, alpha, beta, p, q, r, phi, theta, tilt, density)
 
 
-@register_jitable
+@jitable
 def motion(pv, coeffs, T, V, alpha, beta, p, q, r, phi, theta, tilt, density):
     """Eqs. 7-8 and 17-22 given the aerodynamic coefficients and the thrust T. The paper's b_z is the
     CB's height above the CG, so that −B·b_z·sin θ and −B·b_z·sin φ cos θ restore (a pendulum)."""
@@ -350,13 +355,13 @@ def motion(pv, coeffs, T, V, alpha, beta, p, q, r, phi, theta, tilt, density):
     return v_dot, alpha_dot, beta_dot, p_dot, q_dot, r_dot, phi_dot, theta_dot
 
 
-@register_jitable
+@jitable
 def turn_rate(q, r, phi, theta):
     """ψ̇ of Eq. 9."""
     return (q * sine(phi) + r * cosine(phi)) / cosine(theta)
 
 
-@register_jitable
+@jitable
 def kinematics(V, alpha, beta, q, r, phi, theta, psi):
     """(ψ̇, ẋ_E, ẏ_E, ż_E) of the 12-state model: Eq. 9 and Eqs. 4-6 (earth axes, z down, still air)."""
     sa, ca, sb, cb = sine(alpha), cosine(alpha), sine(beta), cosine(beta)
@@ -370,7 +375,7 @@ def kinematics(V, alpha, beta, q, r, phi, theta, psi):
     return psi_dot, x_dot, y_dot, z_dot
 
 
-@register_jitable
+@jitable
 def earth_to_body(n, e, d, phi, theta, psi):
     """Body components of an earth-axis (north, east, down) vector."""
     sp, cp, st, ct, ss, cs = sine(phi), cosine(phi), sine(theta), cosine(theta), sine(psi), cosine(psi)
@@ -382,13 +387,13 @@ def earth_to_body(n, e, d, phi, theta, psi):
 # --- compiled entry points (batched over columns; few signatures: float64 and complex128) -----------
 
 
-@register_jitable
+@jitable
 def _column_rates(pv, X, j):
     return rates(pv, X[0, j], X[1, j], X[2, j], X[3, j], X[4, j], X[5, j], X[6, j], X[7, j], X[8, j],
                  X[9, j], X[10, j], X[11, j], X[12, j], X[13, j])
 
 
-@njit(cache=True)
+@kernel
 def derivative_columns(pv, X, out):
     """out[:, j] = ẋ (8 states) of column j of X = [8 states, 5 controls, density] (14, K); float or complex."""
     for j in range(X.shape[1]):
@@ -397,21 +402,21 @@ def derivative_columns(pv, X, out):
             out[i, j] = f[i]
 
 
-@njit(cache=True)
+@kernel
 def jacobian_columns(pv, X, out):
     """out[:, :, j] = ∂ẋ/∂[x, controls, ρ] (8, 14) at column j of the real X (14, K): complex step, exact
     to rounding (one complex evaluation per input)."""
     _complex_step_columns(pv, X, N_INPUTS, out)
 
 
-@njit(cache=True)
+@kernel
 def first_jacobian_columns(pv, X, n_dirs, out):
     """out[:, :n_dirs, j]: the first ``n_dirs`` columns of :func:`jacobian_columns` (the same numbers), e.g.
     ∂ẋ/∂x alone with n_dirs = 8."""
     _complex_step_columns(pv, X, n_dirs, out)
 
 
-@register_jitable
+@jitable
 def _complex_step_columns(pv, X, n_dirs, out):
     Z = np.empty((N_INPUTS, 1), dtype=np.complex128)
     for j in range(X.shape[1]):
@@ -425,7 +430,7 @@ def _complex_step_columns(pv, X, n_dirs, out):
             Z[k, 0] = X[k, j]
 
 
-@njit(cache=True)
+@kernel
 def derivative_12(pv, y, throttle, elevator, aileron, rudder, tilt, density, gusted, ug, vg, wg, wn, we, wd):
     """ẏ (12,) of the 12-state model at one real state; gusts in body axes, steady wind in earth axes."""
     out = np.empty(12)
@@ -442,13 +447,13 @@ def derivative_12(pv, y, throttle, elevator, aileron, rudder, tilt, density, gus
     return out
 
 
-@njit(cache=True)
+@kernel
 def body_gust(n, e, d, phi, theta, psi):
     """:func:`earth_to_body` for one real vector (the simulator's gusts)."""
     return earth_to_body(n, e, d, phi, theta, psi)
 
 
-@njit(cache=True)
+@kernel
 def wind_angle_columns(alpha, beta, phi, theta, out):
     """out[:, j] = :func:`wind_angles` of the j-th entries of four 1-D arrays (float or complex): the
     constraint rows of the constrained problems."""

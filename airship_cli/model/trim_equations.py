@@ -9,11 +9,10 @@ parameters and adds the constraint rows. Placed by ``maneuver.problem.TrimSpec``
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
-from numba.extending import register_jitable
 
+from airship_cli.kernels.loader import kernel
+from airship_cli.kernels.marks import jitable
 from airship_cli.model import equations, names
-from airship_cli.model.cache_key import key_on_sources
 from airship_cli.model.equations import (
     COMPLEX_STEP,
     N_INPUTS,
@@ -35,7 +34,7 @@ from airship_cli.model.equations import (
 ROW_STATE, ROW_GAMMA, ROW_MU, ROW_TURN_RATE, ROW_TURN_RADIUS, ROW_THRUST, ROW_POWER = range(7)
 
 
-@register_jitable
+@jitable
 def constraint_gap(pv, kind, state, v, target):
     """The gap of one constraint row at the inputs ``v`` [8 states, 5 controls, density]: a state
     minus its target, sin γ − sin γ_t, cos γ sin(μ − μ_t) (as cos γ sin μ cos μ_t − cos γ cos μ sin μ_t),
@@ -58,7 +57,7 @@ def constraint_gap(pv, kind, state, v, target):
     return v[0] * np.sqrt(cg_smu * cg_smu + cg_cmu * cg_cmu) - target * turn_rate(v[4], v[5], v[6], v[7])
 
 
-@register_jitable
+@jitable
 def _trim_column(pv, base, slots, rows, P, j, v, out):
     for i in range(base.size):
         v[i] = base[i]
@@ -71,7 +70,7 @@ def _trim_column(pv, base, slots, rows, P, j, v, out):
         out[N_STATES + i, j] = constraint_gap(pv, rows[0, i], rows[1, i], v, v[N_INPUTS + i])
 
 
-@njit(cache=True)
+@kernel(keyed_on=(equations, names))   # the equations are compiled in: key on them too
 def trim_columns(pv, base, slots, rows, P, out):
     """out[:, j] = [ẋ, gaps] (8 + rows) of the packed column P[:, j] (P (M, K), float or complex)."""
     v = np.empty(base.size, dtype=P.dtype)
@@ -79,7 +78,7 @@ def trim_columns(pv, base, slots, rows, P, out):
         _trim_column(pv, base, slots, rows, P, j, v, out)
 
 
-@register_jitable
+@jitable
 def _packed(u, lam, mu, size, dtype):
     """The packed column [u, λ (, μ)] (size, 1) of one point."""
     P = np.empty((size, 1), dtype=dtype)
@@ -91,7 +90,7 @@ def _packed(u, lam, mu, size, dtype):
     return P
 
 
-@njit(cache=True)
+@kernel(keyed_on=(equations, names))   # the equations are compiled in: key on them too
 def trim_point(pv, base, slots, rows, u, lam, mu):
     """[ẋ, gaps] of one real point: unknowns u (M − 1 or M − 2), parameter λ (and μ where the slots have
     a second parameter)."""
@@ -101,7 +100,7 @@ def trim_point(pv, base, slots, rows, u, lam, mu):
     return out[:, 0]
 
 
-@njit(cache=True)
+@kernel(keyed_on=(equations, names))   # the equations are compiled in: key on them too
 def trim_jacobian(pv, base, slots, rows, u, lam, mu, n_dirs):
     """∂[ẋ, gaps]/∂p[:n_dirs] ((8 + rows, n_dirs)) of the packed column p = [u, λ (, μ)] of one real point:
     complex step, exact to rounding (one complex evaluation per direction)."""
@@ -118,6 +117,3 @@ def trim_jacobian(pv, base, slots, rows, u, lam, mu, n_dirs):
         Z[k, 0] = x
     return out
 
-
-for _kernel in (trim_columns, trim_point, trim_jacobian):   # the equations are compiled in: key on them too
-    key_on_sources(_kernel, equations, names)

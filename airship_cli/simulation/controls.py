@@ -13,10 +13,9 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from numba import njit
 
+from airship_cli.kernels.loader import kernel
 from airship_cli.model import names
-from airship_cli.model.cache_key import key_on_sources
 from airship_cli.model.names import N_CONTROLS
 from airship_cli.simulation.trims import Schedule
 
@@ -77,7 +76,7 @@ def law_vector(table: Table, limits) -> np.ndarray:
     return np.concatenate([head, lo, hi, axis, rows.ravel(), _slopes(axis, rows).ravel()])
 
 
-@njit(cache=True)
+@kernel(keyed_on=(names,))
 def law_controls(law, t, h, rho):
     """The controls (N_CONTROLS,) of the packed law at (t, h, ρ): ``r + s·dx`` on the row below the axis
     value (the end rows held outside the table), then ``min(max(c, lower), upper)``; NaN controls at a
@@ -114,8 +113,6 @@ def law_controls(law, t, h, rho):
         out[k] = c
     return out
 
-
-key_on_sources(law_controls, names)
 
 
 class Law:

@@ -14,12 +14,11 @@ aerodynamic forces and moments are evaluated (air-relative flow ``body velocity 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from airship_cli.kernels.loader import kernel
 from airship_cli.model import atmosphere, names, state_derivative_12
 from airship_cli.model import equations as eq
 from airship_cli.model.atmosphere import isa_density
-from airship_cli.model.cache_key import key_on_sources
 from airship_cli.model.names import AILERON, ELEVATOR, RUDDER, THROTTLE, TILT, Z_E
 from airship_cli.simulation import controls
 from airship_cli.simulation.controls import law_controls
@@ -28,7 +27,7 @@ _density = atmosphere.compiled()[0]
 _derivative_12 = eq.derivative_12
 
 
-@njit(cache=True)
+@kernel(keyed_on=(eq, atmosphere, names, controls))
 def phase_rates(t, y, pv, law, wind):
     """ẏ (12,) of the 12-state model at (t, y) under the packed control law, in still air plus the
     steady earth-axis ``wind`` (3,)."""
@@ -38,8 +37,6 @@ def phase_rates(t, y, pv, law, wind):
     return _derivative_12(pv, y, u[THROTTLE], u[ELEVATOR], u[AILERON], u[RUDDER], u[TILT], rho, False,
                           0.0, 0.0, 0.0, wind[0], wind[1], wind[2])
 
-
-key_on_sources(phase_rates, eq, atmosphere, names, controls)
 
 
 class CompiledRhs:

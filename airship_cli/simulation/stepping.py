@@ -21,9 +21,10 @@ from bisect import bisect_right
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 from scipy.optimize import brentq
+
+from airship_cli.kernels.loader import kernel
 
 METHODS = {"RK23": RK23, "RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
 EPS = np.finfo(float).eps
@@ -62,7 +63,7 @@ class Solution:
     message: str
 
 
-@njit(cache=True)
+@kernel
 def _bounds_step(y, index, sign, offset, direction, g, g_new):
     """g_new = the bounds at y; True when one crossed in its direction since g (solve_ivp's test)."""
     crossed = False

@@ -4,11 +4,13 @@ the commands import what they run when they run it (measured in a fresh interpre
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
 import pytest
 
+from airship_cli.kernels import loader
 from airship_cli.resources import scenarios_dir
 
 HEAVY = ("scipy.optimize", "dask", "distributed", "h5py", "matplotlib")
@@ -81,3 +83,43 @@ def test_continuation_and_api_import_no_periodic_orbit_curve_or_flight_module():
             "'scipy.integrate', 'scipy.interpolate', 'scipy.optimize') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True)
     assert out.stdout.strip() == "[]"
+
+
+_AOT = loader.selection()
+needs_aot = pytest.mark.skipif(_AOT.module is None, reason=f"no ahead-of-time kernels for these sources "
+                                                           f"({_AOT.reason}): `make install` builds them")
+
+
+@needs_aot
+@pytest.mark.parametrize("command,name", [("continue", "level_turn.yaml"), ("simulate", "ascend.yaml")])
+def test_a_run_with_the_ahead_of_time_kernels_imports_no_numba(command, name, tmp_path):
+    probe = _loaded_after(command, str(scenarios_dir() / name), "-o", str(tmp_path / "out.h5"), "-q",
+                          also=("llvmlite",))
+    assert probe["code"] in (0, 1)
+    assert not set(probe["loaded"]) & {"numba", "llvmlite"}
+
+
+@needs_aot
+def test_continue_gives_the_same_bits_with_the_ahead_of_time_and_the_jit_kernels(tmp_path):
+    import h5py
+    import numpy as np
+
+    files = {}
+    for mode in ("aot", "jit"):
+        files[mode] = tmp_path / f"{mode}.h5"
+        out = subprocess.run([sys.executable, "-m", "airship_cli", "continue", str(scenarios_dir() / "level_turn.yaml"),
+                              "-o", str(files[mode]), "-q"], capture_output=True, text=True, timeout=300,
+                             env={**os.environ, loader.MODE_VARIABLE: mode}, check=False)
+        assert out.returncode == 0, out.stderr
+
+    def datasets(path):
+        with h5py.File(path, "r") as f:
+            found = {}
+            f.visititems(lambda name, obj: found.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
+            return found
+
+    aot, jit = datasets(files["aot"]), datasets(files["jit"])
+    assert aot.keys() == jit.keys() and len(aot) > 10
+    for name, value in aot.items():
+        if np.asarray(value).dtype.kind in "fc":
+            assert np.asarray(value).tobytes() == np.asarray(jit[name]).tobytes(), name

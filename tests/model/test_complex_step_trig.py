@@ -7,7 +7,10 @@ import numpy as np
 import pytest
 from numba import njit
 
+from airship_cli.kernels import marks
 from airship_cli.model import equations as eq
+
+marks.enable_numba()        # eq.sine's overload, registered with numba (in ahead-of-time mode it is not)
 
 
 @njit(cache=False)

@@ -10,12 +10,13 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from airship_cli.kernels import loader
 from airship_cli.model import equations
 from airship_cli.resources import scenarios_dir
 from airship_cli.scenario import load_scenario
 from airship_cli.simulation import controls, stepping
 from airship_cli.simulation.integrate import safety_bounds
-from airship_cli.simulation.rhs import compiled_rhs, make_rhs, phase_rates
+from airship_cli.simulation.rhs import compiled_rhs, make_rhs
 
 LIMITS = (np.array([0.0, -0.4, -0.4, -0.4, -1.0]), np.array([1.0, 0.4, 0.4, 0.4, 1.5]))
 
@@ -135,7 +136,7 @@ def test_a_flight_piece_through_the_step_loop_is_solve_ivps_to_the_bit(vehicle, 
 
 def test_the_compiled_kernels_cache_is_keyed_on_the_equations_file_too():
     """numba stamps a cache with the function's own file only; the kernels compile in the equations."""
-    stamp = phase_rates._cache._cache_file._source_stamp
+    stamp = loader.jit_twin("airship_cli.simulation.rhs:phase_rates")._cache._cache_file._source_stamp
     st = os.stat(equations.__file__)
     assert (st.st_mtime, st.st_size) in stamp[1:]
     st = os.stat(controls.__file__)

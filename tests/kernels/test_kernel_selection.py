@@ -1,0 +1,66 @@
+"""Which kernels a process uses: the ahead-of-time module only when it was built from the current
+sources (its name carries their hash), numba's JIT otherwise; a stale or broken module is never loaded."""
+
+from __future__ import annotations
+
+import importlib
+import importlib.machinery
+
+import pytest
+
+from airship_cli.kernels import keys, loader
+from airship_cli.kernels.signatures import EXPORTS, KERNEL_SOURCES, MODULES
+
+SUFFIX = importlib.machinery.EXTENSION_SUFFIXES[0]
+
+
+def test_a_module_built_from_other_sources_is_stale_and_the_kernels_stay_jit(tmp_path):
+    (tmp_path / f"_aot_{'0' * 16}{SUFFIX}").write_bytes(b"not loaded")
+    chosen = loader.select("auto", "1" * 16, tmp_path, package="nowhere")
+    assert chosen.path == loader.JIT and chosen.module is None
+    assert "other sources" in chosen.reason
+
+
+def test_no_module_means_jit_with_the_reason():
+    chosen = loader.select("auto", "1" * 16, loader.HERE / "does-not-exist")
+    assert (chosen.path, chosen.module) == (loader.JIT, None)
+    assert "no compiled module" in chosen.reason
+
+
+def test_a_module_that_does_not_load_means_jit(tmp_path):
+    (tmp_path / f"_aot_{'2' * 16}{SUFFIX}").write_bytes(b"not an extension module")
+    chosen = loader.select("auto", "2" * 16, tmp_path, package="nowhere_at_all")
+    assert chosen.path == loader.JIT and "does not load" in chosen.reason
+
+
+def test_requesting_aot_without_a_matching_module_is_an_error_naming_why(tmp_path):
+    with pytest.raises(ImportError, match="AIRSHIP_KERNELS=aot but no compiled module"):
+        loader.select("aot", "3" * 16, tmp_path)
+
+
+def test_requesting_jit_never_looks_for_the_module():
+    assert loader.select("jit", "4" * 16).reason == "AIRSHIP_KERNELS=jit"
+
+
+def test_an_unknown_mode_is_refused():
+    with pytest.raises(ValueError, match="expected one of auto, jit, aot"):
+        loader.select("fast", "5" * 16)
+
+
+def test_the_key_changes_with_any_source_compiled_in(tmp_path):
+    for relative in KERNEL_SOURCES:
+        (tmp_path / relative).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / relative).write_text("x = 1\n")
+    key = keys.source_key(tmp_path)
+    assert len(key) == 16
+    (tmp_path / "model/names.py").write_text("x = 2\n")
+    assert keys.source_key(tmp_path) != key
+
+
+def test_every_exported_entry_point_is_a_kernel_of_the_listed_modules():
+    for module in MODULES:
+        importlib.import_module(module)
+    assert set(EXPORTS) <= set(loader.ENTRIES)
+    assert {entry.split(":")[0] for entry in EXPORTS} == set(MODULES)
+    for entry in EXPORTS:          # each source module is hashed into the key
+        assert entry.split(":")[0].removeprefix("airship_cli.").replace(".", "/") + ".py" in KERNEL_SOURCES
