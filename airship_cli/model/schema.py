@@ -82,7 +82,9 @@ class Fins(_Section):
     tip_chord_m: NonNegative
     trailing_edge_from_nose_m: Positive    # station of the root trailing edge
     lift_slope_per_rad: Positive | None = None   # default Helmbold's formula at aspect ratio 2·span²/area
-    efficiency: Positive = 1.0             # η_f: hull interference on the fins
+    # η_f: the loss of fin lift to the hull's boundary layer, in (0, 1] (literature 0.3..1); the hull's upwash,
+    # which raises it, is interference_factor
+    efficiency: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 1.0
     cant_deg: Annotated[float, Field(gt=0.0, lt=90.0)] = 45.0   # fin angle from the horizontal (45: X)
     # lumped: ½ sin 2α_f and ½ sin 2β_f of the whole tail plus linear surface terms; per_fin: each fin's
     # own incidence (flow angles, rates and its surface deflection) through ½ sin 2a (see model/aero.py)

@@ -158,9 +158,11 @@ def build_vehicle(doc: YamlDocument) -> Vehicle:
         if not isinstance(current, int | float) or isinstance(current, bool):
             raise VehicleError("not a numeric key of the vehicle file (give it a value first)",
                                source=doc.source, key=dotted(where), line=doc.line_of(where))
-        if not bound.min <= current <= bound.max:
-            raise VehicleError(f"current value {current:g} is outside [{bound.min:g}, {bound.max:g}]",
-                               source=doc.source, key=dotted(where), line=doc.line_of(where))
+        if not bound.min <= current <= bound.max:   # named by the physical key, where the value is written
+            physical = tuple(key.split("."))
+            raise VehicleError(f"{current:g} is outside its calibration bounds [{bound.min:g}, {bound.max:g}] "
+                               f"(calibration: {key}, line {doc.line_of(where)})", source=doc.source, key=key,
+                               line=doc.line_of(physical) or doc.line_of(where))
         calibration[key] = (bound.min, bound.max)
     return Vehicle(name=spec.name, source=doc.source, source_text=doc.text, params=params,
                    limits=limits, derived=derived, calibration_keys=calibration, data=data, _doc=doc)
@@ -226,6 +228,7 @@ def _derive(spec: VehicleFile) -> tuple[Params, Limits, dict[str, float]]:
     arm = pick("mass.pendulum_arm_m", mass.pendulum_arm_m, mass.cg_below_cv_m - mass.cb_below_cv_m)
     buoyancy = m * g - mass.heaviness_N
     derived["mass.buoyancy_N"] = buoyancy
+    _check_buoyancy(mass, U)
 
     if prop.mode == "power":
         _require(prop.max_power_W is not None, "power mode needs max_power_W", "propulsion.max_power_W")
@@ -254,6 +257,26 @@ def _derive(spec: VehicleFile) -> tuple[Params, Limits, dict[str, float]]:
               "alpha": (-lim.alpha_max_deg * DEG, lim.alpha_max_deg * DEG),
               "beta": (-lim.beta_max_deg * DEG, lim.beta_max_deg * DEG)}
     return params, Limits(controls=controls, states=states, fin_deflection_rad=fin), derived
+
+
+BUOYANCY_RTOL = 1e-4   # of the weight: a mass rounded to 4-5 digits passes, 200 kg on 25 t do not
+
+
+def _check_buoyancy(mass, U: float) -> None:
+    """With both ``mass_kg`` and ``design_density_kgpm3`` given, the buoyancy the model uses, B = mg − heaviness,
+    must be the weight of the air displaced at the design density, ρ·U·g: else the file says two things."""
+    if mass.mass_kg is None or mass.design_density_kgpm3 is None:
+        return
+    m, rho, g = mass.mass_kg, mass.design_density_kgpm3, mass.gravity_mps2
+    implied = (m - rho * U) * g            # mg − ρUg: the heaviness these two keys imply
+    if abs(mass.heaviness_N - implied) <= BUOYANCY_RTOL * m * g:
+        return
+    raise _DerivationError(
+        f"mass_kg = {m:.6g} kg but design_density_kgpm3 · volume_m3 = {rho:g} · {U:g} = {rho * U:.6g} kg of "
+        f"displaced air: with B = ρ·U·g they imply heaviness_N = mg − B = {implied:.5g} N, the file says "
+        f"{mass.heaviness_N:g} N (B = mg − heaviness_N enters every trim); give heaviness_N: {implied:.5g}, "
+        f"or mass_kg: {rho * U + mass.heaviness_N / g:.6g}, or leave one of mass_kg, design_density_kgpm3 out",
+        "mass.mass_kg")
 
 
 def _control_limits(spec: VehicleFile, row: Control) -> tuple[float, float]:

@@ -47,7 +47,8 @@ def test_with_values_overrides_and_rederives(vehicle):
     v2 = vehicle.with_values({"propulsion.max_thrust_N": 5000.0, "propulsion.mode": "power"})
     assert v2.params.max_thrust_N == 5000.0 and v2.params.power_mode
     assert vehicle.params.max_thrust_N == 6000.0          # the original is untouched
-    v3 = vehicle.with_values({"hull.volume_m3": 300_000.0})
+    # a new hull displaces a new mass of air: mass_kg follows (else mass and buoyancy contradict each other)
+    v3 = vehicle.with_values({"hull.volume_m3": 300_000.0, "mass.mass_kg": 0.0767 * 300_000.0})
     assert v3.params.S == pytest.approx(300_000 ** (2 / 3))      # reference area re-derived
     assert "propulsion.max_thrust_N: 5000.0" in v2.source_text
     assert vehicle_from_text(v2.source_text).params == v2.params
