@@ -102,17 +102,29 @@ class Event(Detector):
     example ``"SAT"`` for a control saturation) and name ``name``. With ``stop=True`` the branch
     ends at the located event (stop reason ``EVENT``). A kind of its own can be given a row in the
     table of kinds (:func:`.kinds.register_kind`: its display name, marker, counts).
+
+    An event on one unknown, ``u[unknown] - value`` (a bound on a state or a freed control), gives
+    ``unknown`` instead of a function (``function`` is then ``u[unknown]``): the engine tests all
+    such events of a run in one array operation (:class:`EventSet`).
     """
 
     name: str
-    function: EventFunction
+    function: EventFunction | None = None
     kind: str = "USER"
     value: float = 0.0
     stop: bool = False
+    unknown: int | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
             raise ValueError("Event.name must be a non-empty string")
+        if self.unknown is not None:
+            if isinstance(self.unknown, bool) or not isinstance(self.unknown, int | np.integer) or self.unknown < 0:
+                raise ValueError(f"Event {self.name!r}: unknown must be a non-negative integer index, "
+                                 f"got {self.unknown!r}")
+            object.__setattr__(self, "unknown", int(self.unknown))
+            if self.function is None:
+                object.__setattr__(self, "function", _component(self.unknown))
         if not callable(self.function):
             raise ValueError(f"Event {self.name!r}: function must be callable as function(u, lam)")
         if not isinstance(self.kind, str) or not self.kind:
@@ -123,11 +135,78 @@ class Event(Detector):
             raise ValueError(f"Event {self.name!r}: value must be finite")
 
     def test(self, X, J, t) -> float:
+        if self.unknown is not None:
+            return float(X[self.unknown]) - self.value
         return float(self.function(X[:-1], X[-1])) - self.value
 
     def evaluate(self, rec, loc) -> float:   # test(rec.X, rec.J, rec.t) without the extra call
         X = rec.X
+        if self.unknown is not None:
+            return float(X[self.unknown]) - self.value
         return float(self.function(X[:-1], X[-1])) - self.value
+
+
+def _component(index: int) -> EventFunction:
+    """The function (u, lam) -> u[index] of an event on one unknown."""
+
+    def component(u, lam):
+        return u[index]
+
+    return component
+
+
+class EventSet(Detector):
+    """The run's plain :class:`Event` s as one detector: the events on one unknown are evaluated in
+    one array operation (``X[unknowns] - values``), the others by their functions, and the sign
+    changes of all of them are found in one comparison. Its candidates are those of the events
+    themselves, in their order, with the same test values, so the branch is the one the events
+    give one by one; only the Python calls per event and point are saved (issue 14)."""
+
+    kind = "EVENTS"
+    name = "events"
+
+    def __init__(self, events: tuple[Event, ...]) -> None:
+        self.events = tuple(events)
+        indexed = [k for k, e in enumerate(self.events) if e.unknown is not None]
+        self._positions = np.array(indexed, dtype=np.intp)
+        self._unknowns = np.array([self.events[k].unknown for k in indexed], dtype=np.intp)
+        self._values = np.array([self.events[k].value for k in indexed], dtype=float)
+        self._called = tuple((k, e.function, e.value) for k, e in enumerate(self.events) if e.unknown is None)
+        self._all_indexed = not self._called
+
+    def evaluate(self, rec, loc) -> tuple[np.ndarray, bytes]:
+        """The test values of all the events at ``rec`` and their signs as bytes (compared at once)."""
+        X = rec.X
+        if self._all_indexed:
+            out = X[self._unknowns] - self._values
+        else:
+            out = np.empty(len(self.events))
+            out[self._positions] = X[self._unknowns] - self._values
+            u, lam = X[:-1], X[-1]
+            for k, function, value in self._called:
+                out[k] = float(function(u, lam)) - value
+        return out, (out < 0.0).tobytes()
+
+    def candidates(self, a, b, va, vb, loc) -> list[Candidate]:
+        if va[1] == vb[1]:   # no sign changed (zero counts as positive, as in Detector.changed)
+            return []
+        (values_a, signs_a), (values_b, signs_b) = va, vb
+        events = self.events
+        return [Candidate(events[k], events[k].name, events[k].test, float(values_a[k]), float(values_b[k]))
+                for k, (x, y) in enumerate(zip(signs_a, signs_b, strict=True)) if x != y]
+
+
+def event_detectors(events: tuple[Event, ...], n_unknowns: int) -> tuple[Detector, ...]:
+    """The detectors of a run's ``events``: one :class:`EventSet` when they are all plain
+    :class:`Event` s (a subclass may define its own test, change or candidates: then each is its own
+    detector, as given). An event on an unknown the problem does not have is a ValueError."""
+    for e in events:
+        if e.unknown is not None and e.unknown >= n_unknowns:
+            raise ValueError(f"Event {e.name!r}: unknown {e.unknown} is not an index of the problem's "
+                             f"{n_unknowns} unknowns")
+    if len(events) > 1 and all(type(e) is Event for e in events):
+        return (EventSet(events),)
+    return tuple(events)
 
 
 @dataclass(frozen=True, eq=False)

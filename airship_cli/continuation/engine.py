@@ -139,7 +139,9 @@ def _step(ev: Evaluator, loc: Locator, prev: PointRecord, h: float, st: Continua
     while True:
         res = arclength_corrector(ev, prev.X, prev.t, h, prev.factors, st.newton_tol,
                                   st.newton_max_iter, st.reuse_jacobian, prev.curvature)
-        if res is not None and np.isfinite(res[0]).all():   # a NaN/inf point is a failed correction
+        # a NaN/inf point is a failed correction (XᵀX is NaN or inf when an entry is, and, harmlessly,
+        # when one is beyond 1e154: one BLAS call, no warning, a third of np.isfinite(X).all())
+        if res is not None and math.isfinite(res[0].dot(res[0])):
             X, it, _ = res
             J = ev.jacobian(X)
             factors = factor_bordered(J, prev.t) if np.isfinite(J).all() else None
@@ -271,7 +273,7 @@ def _points(ev: Evaluator, loc: Locator, out: _Builder, prev: PointRecord, X: np
                            f"{name} = {prev.X[-1]:.10g}")
                 break
             X, J, factors, t, it, h, cos_turn = step
-            cur = loc.analyze(X, t, J, factors, h, it)
+            cur = loc.analyze(X, t, J, factors, h, it, finite=True)
             cur.turn_rate = turn_curvature(t, prev.t, cos_turn, h)
             cur.curvature = cur.turn_rate if prev.turn_rate is None else \
                 extrapolated_curvature(cur.turn_rate, prev.turn_rate, t, h, prev.step)

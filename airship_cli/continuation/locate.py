@@ -16,7 +16,7 @@ import numpy as np
 
 from ..kernels.lapack import lapack  # scipy.linalg.lapack's routines, without importing scipy.linalg
 from . import testfunctions as tf
-from .detectors import Candidate
+from .detectors import Candidate, event_detectors
 from .newton import factor_bordered, residual_ratio, tangent_from_factors
 from .problem import Evaluator
 from .settings import ContinuationSettings
@@ -97,12 +97,13 @@ class Locator:
         self.e_last = np.zeros(self.N + 1)
         self.e_last[-1] = 1.0
         self.arange = np.arange(self.N + 1, dtype=np.int32)  # dgetrf pivots are int32
-        self.detectors = (*settings.detectors, *settings.events)
+        self.detectors = (*settings.detectors, *event_detectors(settings.events, ev.N))
 
     # -- analysis ------------------------------------------------------------------------
-    def analyze(self, X, t, J, factors, step=0.0, iterations=0) -> PointRecord:
+    def analyze(self, X, t, J, factors, step=0.0, iterations=0, finite=False) -> PointRecord:
+        """The record of a corrected point (``finite``: J is known to be finite)."""
         n = self.n
-        wr, wi = tf.eigen_sorted(J[:n, :n])
+        wr, wi = tf.eigen_sorted(J[:n, :n], finite)
         nu = int(_count_nonzero(wr > 0.0))
         rec = PointRecord(X, t, J, factors, wr, wi, nu, step, iterations, _complex(wr, wi))
         return self.evaluate(rec)

@@ -104,7 +104,7 @@ def correct(problem: Problem, u_guess, lam0: float,
 def factor_bordered(J: np.ndarray, row: np.ndarray):
     """LU factors of [J; rowᵀ] (``(N+1, N+1)``), or None when singular."""
     N = J.shape[0]
-    A = np.empty((N + 1, N + 1))
+    A = np.empty((N + 1, N + 1), order="F")   # LAPACK's order: factorised in place, not copied first
     A[:N] = J
     A[N] = row
     lu, piv, info = _dgetrf(A, overwrite_a=1)

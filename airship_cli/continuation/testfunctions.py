@@ -28,13 +28,13 @@ _count_nonzero = np.count_nonzero
 _isfinite = np.isfinite
 
 
-def eigen_sorted(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def eigen_sorted(a: np.ndarray, finite: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Real and imaginary parts of the eigenvalues of ``a``, by descending real part.
 
     A complex pair keeps LAPACK's order, +ω before −ω (the sort is stable and the pair's real
-    parts are identical).
+    parts are identical). ``finite``: the caller has checked that ``a`` is finite.
     """
-    if not _isfinite(a).all():  # LAPACK would print "DGEBAL parameter number 3 had an illegal value"
+    if not finite and not _isfinite(a).all():  # LAPACK would print "DGEBAL parameter number 3 had an illegal value"
         raise np.linalg.LinAlgError("eigenvalue computation failed: the Jacobian has NaN or inf entries")
     wr, wi, _, _, info = _dgeev(a, compute_vl=0, compute_vr=0)
     if info != 0:

@@ -67,11 +67,11 @@ def special_point_data(sp) -> dict[str, float]:
     return data
 
 
-def _special_point(mp: ManeuverProblem, sp) -> SpecialPointRecord:
-    states, controls, outputs = columns(mp, np.asarray(sp.unknowns)[None, :], np.array([sp.parameter]))
+def _special_point(sp, states, controls, outputs) -> SpecialPointRecord:
+    """The record of an engine special point, with its states, controls and outputs (1-D)."""
     return SpecialPointRecord(
         kind=sp.kind, name=sp.name, index=int(sp.index), parameter=float(sp.parameter),
-        states=states[0], controls=controls[0], outputs=outputs[0], data=special_point_data(sp),
+        states=states, controls=controls, outputs=outputs, data=special_point_data(sp),
         precision=_num(sp.precision),
         converged=bool(sp.converged), n_unstable_before=int(sp.n_unstable_before),
         n_unstable_after=int(sp.n_unstable_after),
@@ -79,9 +79,17 @@ def _special_point(mp: ManeuverProblem, sp) -> SpecialPointRecord:
 
 
 def to_trim_branch(mp: ManeuverProblem, branch, name: str) -> TrimBranch:
-    """Convert the engine's Branch into the tool's TrimBranch."""
+    """Convert the engine's Branch into the tool's TrimBranch (the columns of the points and of the
+    special points in one call of the model: the outputs are computed column by column)."""
     parameter = np.asarray(branch.parameter, dtype=float)
-    states, controls, outputs = columns(mp, np.asarray(branch.unknowns), parameter)
+    specials = branch.special_points
+    n = parameter.size
+    unknowns = np.asarray(branch.unknowns)
+    if specials:
+        unknowns = np.vstack([unknowns, [np.asarray(sp.unknowns, dtype=float) for sp in specials]])
+    every = np.concatenate([parameter, [float(sp.parameter) for sp in specials]])
+    all_states, all_controls, all_outputs = columns(mp, unknowns, every)
+    states, controls, outputs = all_states[:n], all_controls[:n], all_outputs[:n]
     snames, sunits, cnames, cunits, onames, ounits = names_and_units(mp)
     p = mp.scenario.parameter
     return TrimBranch(
@@ -91,7 +99,8 @@ def to_trim_branch(mp: ManeuverProblem, branch, name: str) -> TrimBranch:
         output_names=onames, output_units=ounits, outputs=outputs,
         eigenvalues=np.asarray(branch.eigenvalues), n_unstable=np.asarray(branch.n_unstable),
         stable=np.asarray(branch.stable, dtype=bool), feasible=feasibility(mp, states, controls, outputs),
-        special_points=tuple(_special_point(mp, sp) for sp in branch.special_points),
+        special_points=tuple(_special_point(sp, all_states[n + k], all_controls[n + k], all_outputs[n + k])
+                             for k, sp in enumerate(specials)),
         free=tuple(mp.scenario.free), stop_reason=str(getattr(branch.stop_reason, "name", branch.stop_reason)),
         message=str(branch.message), n_function_evals=int(branch.n_function_evals),
         n_newton_iterations=int(branch.n_newton_iterations),

@@ -152,15 +152,17 @@ def _limit_events_generic(scenario: Scenario):
     names = scenario.system.state_names
     for limit in scenario.limits:
         index = names.index(limit.quantity.name)
-        yield from _bound_events(limit, lambda u, lam, i=index: u[i], scenario.stop_at)
+        yield from _bound_events(limit, None, scenario.stop_at, unknown=index)
 
 
-def _bound_events(limit, value_of, stop_at=()):
-    """Saturation events at the finite bounds of a limit (terminal when named in ``stop_at``)."""
+def _bound_events(limit, value_of, stop_at=(), unknown: int | None = None):
+    """Saturation events at the finite bounds of a limit (terminal when named in ``stop_at``): of
+    ``value_of(u, lam)``, or of the unknown ``u[unknown]`` (tested with the others in one array operation)."""
     for suffix, bound in (("min", limit.lower), ("max", limit.upper)):
         if np.isfinite(bound):
             name = f"{limit.quantity.name}_{suffix}"
-            yield Event(name=name, function=value_of, kind="SAT", value=float(bound), stop=name in stop_at)
+            yield Event(name=name, function=value_of, kind="SAT", value=float(bound), stop=name in stop_at,
+                        unknown=unknown)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -412,11 +414,10 @@ def _limit_events_airship(scenario: Scenario, layout: AirshipLayout):
     for limit in scenario.limits:
         name = limit.quantity.name
         if name in states:
-            index = states.index(name)
-            yield from _bound_events(limit, lambda u, lam, i=index: u[i], scenario.stop_at)
+            yield from _bound_events(limit, None, scenario.stop_at, unknown=states.index(name))
         elif name in scenario.free:
             index = layout.n_states + scenario.free.index(name)
-            yield from _bound_events(limit, lambda u, lam, i=index: u[i], scenario.stop_at)
+            yield from _bound_events(limit, None, scenario.stop_at, unknown=index)
         elif name in outputs_ and name in _EVENT_OUTPUTS:
             index = outputs_.index(name)
 
