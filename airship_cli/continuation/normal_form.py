@@ -159,10 +159,14 @@ def first_lyapunov(ev: Evaluator, X: np.ndarray, a: np.ndarray, omega: float) ->
 
     Kuznetsov's formula (Elements of Applied Bifurcation Theory, (3.20)), with ⟨q, q⟩ = 1:
     l1 = Re[⟨p, C(q,q,q̄)⟩ − 2⟨p, B(q, A⁻¹B(q,q̄))⟩ + ⟨p, B(q̄, (2iωI − A)⁻¹B(q,q))⟩] / (2ω).
-    Negative: supercritical (stable cycles); positive: subcritical.
+    Negative: supercritical (stable cycles); positive: subcritical. NaN (undefined) where A has no
+    pair ±iω: its eigenvalues next to iω are real (a Hopf curve's point next to a Bogdanov–Takens
+    point, where κ = ω² > 0 but rounding splits the pair into two real eigenvalues), so 1/(2ω) is 1/0.
     """
     n = ev.n
     q, p, omega = hopf_eigenvectors(a, omega)
+    if not omega > 0.0:
+        return math.nan
     forms = Forms(state_function(ev, X), X[:n].copy(), ev.scale[:n])
     qa, qb = q.real.copy(), q.imag.copy()
     b2, b_ab, c3 = forms.batch([forms.second_stencil(np.column_stack([qa, qb])),

@@ -98,18 +98,47 @@ def start_from_guess(problem: CycleProblem, mesh: Mesh, X: np.ndarray, orient: n
     return point
 
 
+# The first cycle from a Hopf point must be the family born there: its size (√∫|u − ū|² dt, states scaled)
+# within this of the normal form's prediction, |corrected/predicted − 1| <= AMPLITUDE_TOL. The prediction's
+# error is O(offset) (seen ~2 % at 1e-6, ~8 % at 1e-5 on the subcritical CSTR Hopf next to its generalized
+# Hopf point); a cycle of another family that the corrector fell onto (the large stable cycles beyond a fold
+# of cycles: 1.95x there) is refused and the offset halved.
+AMPLITUDE_TOL = 0.25
+START_TRIES = 12   # offsets down to 2^-11 of the first
+
+
+def scaled_size(problem: CycleProblem, mesh: Mesh, X: np.ndarray) -> float:
+    """√∫₀¹ |(u − ū)/s|² dt of the cycle X = [U, T, λ] on ``mesh`` (s: the problem's state scales)."""
+    q = mesh.quadrature_weights()
+    U = X[:-2].reshape(mesh.n_nodes, problem.n_states) / np.asarray(problem.state_scales)
+    dev = U - q @ U
+    return float(np.sqrt(q @ np.sum(dev * dev, axis=1)))
+
+
 def start_at_hopf(problem: CycleProblem, x0, lam0: float, omega: float, l1: float | None,
                   st: CycleSettings, offset: float) -> CyclePoint:
-    """The first cycle of the branch born at a Hopf point, |λ − λ₀| = ``offset`` from it (halved
-    while the prediction does not converge), its tangent pointing away from the Hopf point."""
+    """The first cycle of the branch born at a Hopf point, |λ − λ₀| = ``offset`` from it, its tangent
+    pointing away from the Hopf point. The offset is halved (up to ``START_TRIES`` times) while the
+    prediction does not converge or converges to a cycle whose size is not the normal form's
+    (another family: see ``AMPLITUDE_TOL``)."""
     mesh = Mesh.uniform(st.ntst, st.ncol)
-    for _ in range(6):
+    first, refused = offset, []
+    for _ in range(START_TRIES):
         X, X_hopf = hopf_guess(problem, mesh, x0, lam0, omega, l1, offset)
         try:
-            return start_from_guess(problem, mesh, X, X - X_hopf, st)
+            point = start_from_guess(problem, mesh, X, X - X_hopf, st)
         except ConvergenceError:
             offset *= 0.5
-    raise ConvergenceError(f"no cycle could be started from the Hopf point at {problem.parameter_name} = {lam0:.10g}")
+            continue
+        ratio = scaled_size(problem, mesh, point.X) / scaled_size(problem, mesh, X)
+        if abs(ratio - 1.0) <= AMPLITUDE_TOL:
+            return point
+        refused.append(f"{ratio:.3g}x at {problem.parameter_name} = {X[-1]:.10g}")
+        offset *= 0.5
+    why = f"; cycles of another size than the normal form's were refused ({', '.join(refused)})" if refused else ""
+    raise ConvergenceError(f"no cycle could be started from the Hopf point at {problem.parameter_name} = "
+                           f"{lam0:.10g} with offsets {first:.3g} down to {offset * 2.0:.3g}{why}; "
+                           f"try a smaller 'offset'")
 
 
 def settled_period(t: np.ndarray, x: np.ndarray, closure_tol: float = 1e-3) -> tuple[float, float, int]:
