@@ -90,6 +90,17 @@ _SI_TO_DIMENSION = {
 }
 
 
+def display_text(value: float, si_unit: str, digits: int = 6) -> str:
+    """An SI value as people read it: in its display unit with the unit's label (``0.0350407`` rad ->
+    ``"2.00768 deg"``; a dimensionless value bare; an unknown unit label as given)."""
+    try:
+        unit = display_unit(dimension_of(si_unit))
+    except ValueError:
+        return f"{value:.{digits}g} {si_unit}".rstrip()
+    label = "" if unit.label == "-" else f" {unit.label}"
+    return f"{value / unit.to_si:.{digits}g}{label}"
+
+
 def dimension_of(si_unit: str) -> str:
     """Dimension of an SI unit label as the model writes it (``"rad/s"`` -> ``"rate"``)."""
     try:

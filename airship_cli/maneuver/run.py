@@ -27,7 +27,7 @@ from airship_cli.maneuver.influence import influence_warnings
 from airship_cli.maneuver.problem import ManeuverProblem, build_problem
 from airship_cli.maneuver.result import ContinuationResult, TrimBranch
 from airship_cli.maneuver.stability import with_altitude_mode
-from airship_cli.maneuver.start import find_start, what_is_sought
+from airship_cli.maneuver.start import correction_failure, find_start
 from airship_cli.maneuver.stitch import stitch
 from airship_cli.maneuver.turns import turn_warnings
 from airship_cli.scenario import Scenario
@@ -56,9 +56,7 @@ def start_point(mp: ManeuverProblem) -> tuple[np.ndarray, float]:
         u0, _ = correct(mp.problem, guess, lam0, settings)
     except ConvergenceError as exc:
         hints = " ".join(influence_warnings(mp, guess, lam0))
-        raise RunError(f"the start guess does not converge to a{'n' if mp.layout is None else ''} "
-                       f"{what_is_sought(mp)} (residual norm {exc.residual_norm:.3g}); improve the 'start' "
-                       f"guess. {hints}".strip()) from None
+        raise RunError(f"{correction_failure(mp, guess, lam0, exc)}. {hints}".strip()) from None
     return u0, lam0
 
 

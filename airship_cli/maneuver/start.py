@@ -24,7 +24,9 @@ from airship_cli.continuation import ContinuationSettings, Evaluator, correct
 from airship_cli.errors import ConvergenceError, RunError, ScenarioError
 from airship_cli.maneuver.problem import ManeuverProblem
 from airship_cli.model.domain import TRIM_DOMAIN_TEXT, trim_box, trim_in_domain
+from airship_cli.model.names import CONTROLS, STATES
 from airship_cli.scenario.callables import ModelFunctionError
+from airship_cli.units import display_text
 
 # default guesses for the search (SI): airspeeds and angles of attack tried in turn
 _SEARCH_SPEEDS = (12.0, 15.0, 8.0, 18.0, 5.0, 22.0)
@@ -43,10 +45,11 @@ class StartSearch:
     residual_norm: float
     method: str                   # "least_squares", "hybr" or "lm" (of the best point)
     runs: int                     # solver runs made
+    edge: tuple[str, ...] = ()    # the unknowns of the best point on the trim domain's edge (then no start)
 
     @property
     def found(self) -> bool:
-        return self.point is not None and self.residual_norm < FOUND
+        return self.point is not None and self.residual_norm < FOUND and not self.edge
 
 
 def what_is_sought(mp: ManeuverProblem) -> str:
@@ -159,7 +162,7 @@ def search(mp: ManeuverProblem, lam0: float, tol: float = 1e-10,
     def jacobian(u: np.ndarray) -> np.ndarray:
         return evaluator.jacobian(np.append(u, lam0))[:, :-1]
 
-    best, best_norm, best_method, runs = None, math.inf, "", 0
+    best, best_norm, best_method, runs, edge = None, math.inf, "", 0, ()
     for method in methods:
         solve = _least_squares(mp, lam0, jacobian) if method == "least_squares" else \
             _root(mp, lam0, jacobian, method)
@@ -172,12 +175,12 @@ def search(mp: ManeuverProblem, lam0: float, tol: float = 1e-10,
             except (ValueError, FloatingPointError, np.linalg.LinAlgError):
                 continue
             if np.all(np.isfinite(x)) and norm < best_norm and _plausible(mp, x, lam0, with_controls=False):
-                best, best_norm, best_method = x, norm, method
-            if best_norm < tol:
+                best, best_norm, best_method, edge = x, norm, method, _edge(mp, x)
+            if best_norm < tol and not edge:
                 return StartSearch(best, best_norm, best_method, runs)
-        if best_norm < FOUND:
+        if best_norm < FOUND and not edge:
             break
-    return StartSearch(best, best_norm, best_method, runs)
+    return StartSearch(best, best_norm, best_method, runs, edge)
 
 
 def search_start(mp: ManeuverProblem, lam0: float, tol: float = 1e-10) -> np.ndarray | None:
@@ -190,10 +193,39 @@ def search_start(mp: ManeuverProblem, lam0: float, tol: float = 1e-10) -> np.nda
     return found.point if found.found else None
 
 
-def _point_text(mp: ManeuverProblem, u: np.ndarray) -> str:
+_SI_UNITS = {q.name: q.unit for q in (*STATES, *CONTROLS)}
+
+
+def point_text(mp: ManeuverProblem, u: np.ndarray) -> str:
+    """The first unknowns of a point as people read them (an airship's angles in degrees, with units)."""
     names = mp.problem.unknown_names or tuple(f"u{i}" for i in range(u.size))
-    shown = ", ".join(f"{n} = {v:.6g}" for n, v in zip(names[:8], u[:8], strict=False))
+    units = _SI_UNITS if mp.layout is not None else {}
+    shown = ", ".join(f"{n} = {display_text(v, units[n]) if n in units else f'{v:.6g}'}"
+                      for n, v in zip(names[:8], u[:8], strict=False))
     return shown + (", …" if len(names) > 8 else "")
+
+
+def _edge(mp: ManeuverProblem, u: np.ndarray) -> tuple[str, ...]:
+    """The unknowns of a searched point that sit on the edge of the trim domain: the bounded search stopped
+    there on its way to a root outside (V → 0: no flight), so the point is no start."""
+    if mp.layout is None:
+        return ()
+    names = mp.problem.unknown_names
+    low, high = trim_box(names)
+    on = np.isclose(u, low, rtol=0.0, atol=1e-9) | np.isclose(u, high, rtol=0.0, atol=1e-9)
+    return tuple(n for n, at in zip(names, on, strict=True) if at)
+
+
+def correction_failure(mp: ManeuverProblem, guess: np.ndarray, lam0: float, exc: ConvergenceError) -> str:
+    """Why the start point found does not become a trim: its residual and where it is, and how Newton ended."""
+    q = mp.scenario.parameter.quantity
+    with np.errstate(all="ignore"):
+        start_norm = float(np.linalg.norm(mp.problem.residual(guess, lam0)))
+    ended = f"{exc.residual_norm:.3g}" if math.isfinite(exc.residual_norm) else "nan (diverged)"
+    return (f"Newton's corrector does not converge to a{'n' if mp.layout is None else ''} {what_is_sought(mp)} at "
+            f"{q.key} = {q.to_user(lam0):g} from the start point found (‖f‖ = {start_norm:.3g} at "
+            f"{point_text(mp, guess)}); it ended at ‖f‖ = {ended}; give a 'start' guess nearer a trim "
+            "or move continuation.start")
 
 
 def find_start(mp: ManeuverProblem, lam0: float) -> np.ndarray:
@@ -208,8 +240,12 @@ def find_start(mp: ManeuverProblem, lam0: float) -> np.ndarray:
     q = mp.scenario.parameter.quantity
     methods = ", ".join(("least_squares", *FALLBACK_METHODS))
     box = f" ({TRIM_DOMAIN_TEXT})" if mp.layout is not None else ""
-    stalled = (f"the best residual ‖f‖ = {found.residual_norm:.3g} ({found.method}) at {_point_text(mp, found.point)}"
+    stalled = (f"the best residual ‖f‖ = {found.residual_norm:.3g} ({found.method}) at {point_text(mp, found.point)}"
                if found.point is not None else f"no solver returned a finite, plausible point{box}")
+    if found.edge:
+        stalled += (f", on the edge of the trim domain ({TRIM_DOMAIN_TEXT}) in {', '.join(found.edge)}: "
+                    "the root it runs "
+                    "to lies outside, no flight")
     raise RunError(f"no {what_is_sought(mp)} found at {q.key} = {q.to_user(lam0):g}: {found.runs} runs of "
                    f"{methods} from the start guess{'es' if mp.layout is not None else ''} did not converge; "
                    f"{stalled}; give a better 'start' guess or move continuation.start")
