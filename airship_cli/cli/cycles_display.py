@@ -11,6 +11,21 @@ def _unit_suffix(unit: str) -> str:
     return "" if unit in ("-", "1", "") else f" {unit}"
 
 
+def _specials_text(branch, parameter_unit: str) -> str:
+    """Each kind's count and where: ``2 LPC at elevator = 3.21 deg (period 412 s), 5.07 deg (period 398 s)``
+    (in display units; a point that was not located is marked ``~``)."""
+    out = []
+    kinds = [s.kind for s in branch.special_points]
+    for kind in dict.fromkeys(kinds):
+        where = []
+        for s in branch.special_points:
+            if s.kind == kind:
+                value, unit = to_display(float(s.parameter), parameter_unit)
+                where.append(f"{'' if s.converged else '~'}{fmt(value)}{_unit_suffix(unit)} (period {fmt(s.period)} s)")
+        out.append(f"{kinds.count(kind)} {kind} at {branch.parameter_name} = {', '.join(where)}")
+    return ", ".join(out)
+
+
 def cycles_summary_line(record) -> str:
     """``cycles <name> from <H>: N cycles, <parameter> from a to b, period …, largest amplitude …``
     (``record``: a :class:`~airship_cli.maneuver.cycles.ManeuverCycles`)."""
@@ -22,8 +37,7 @@ def cycles_summary_line(record) -> str:
         f"{label(name, u, symbols=bool(b.output_names))} ±{fmt(float(to_display(float(amp[:, k].max()), u)[0]))}"
         for k, (name, u) in enumerate(zip(b.state_names, record.state_units, strict=True))
         if amp[:, k].max() > 1e-9 * (1.0 + float(np.abs(b.state_max[:, k]).max())))
-    kinds = [s.kind for s in b.special_points]
-    specials = ", ".join(f"{kinds.count(k)} {k}" for k in dict.fromkeys(kinds)) or "no LPC/PD/NS"
+    specials = _specials_text(b, record.parameter_unit) or "no LPC/PD/NS"
     return (f"cycles {record.name} from {record.source}: {len(b)} cycles, {b.parameter_name} from {fmt(lo)} to "
             f"{fmt(hi)}{_unit_suffix(unit)}, period {fmt(float(b.period.min()))} to {fmt(float(b.period.max()))} s; "
             f"{int(np.sum(b.stable))} stable, {int(np.sum(b.feasible))} feasible; {specials}; largest amplitudes: "

@@ -67,3 +67,32 @@ def test_an_unknown_curve_parameter_lists_every_accepted_spelling_with_its_unit(
     assert {"density_kgpm3", "altitude_m", "altitude_km", "beta_deg", "tilt_deg", "gamma_rad"} <= set(listed)
     assert "density" not in listed and "beta" not in listed and "elevator_deg" not in listed
     scenario_from_text(LT15_RHO.replace("PARAM", listed[0]).replace("[0.05, 0.25]", "[100, 200]"))  # accepted
+
+
+def test_the_cycles_summary_line_gives_each_lpc_with_its_parameter_in_display_units_and_period():
+    """The fold of cycles of the Bautin normal form at beta1 = -beta2^2/4 (validation.md §6), its period 2 pi:
+    the line says where it is (the parameter taken as an angle in rad, shown in deg), not only '1 LPC'."""
+    import math
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from airship_cli.cli.cycles_display import cycles_summary_line
+    from airship_cli.continuation.periodic import CycleProblem, CycleSettings, continue_from_hopf
+
+    def field(x, beta1):
+        r2 = x[0] ** 2 + x[1] ** 2
+        g = beta1 + r2 - r2 * r2
+        return np.stack([g * x[0] - x[1], x[0] + g * x[1]])
+
+    st = CycleSettings(ntst=20, ncol=4, max_points=60, initial_step=0.02, max_step=0.05, parameter_max=0.2)
+    branch = continue_from_hopf(CycleProblem(field=field, n_states=2, parameter_name="beta1"), np.zeros(2), 0.0,
+                                1.0, settings=st)
+    (lpc,) = branch.special("LPC")
+    record = SimpleNamespace(name="bautin", source="main:H1", branch=branch, parameter_unit="rad",
+                             state_units=("-", "-"))
+    line = cycles_summary_line(record)
+    where = line.partition("1 LPC at beta1 = ")[2].partition(";")[0]
+    value, period = float(where.split()[0]), float(where.partition("(period ")[2].split()[0])
+    assert value == pytest.approx(math.degrees(-0.25), rel=1e-5) and where.split()[1] == "deg"
+    assert period == pytest.approx(2 * math.pi, rel=1e-4) and period == pytest.approx(lpc.period, rel=1e-4)
