@@ -15,6 +15,9 @@ import sys
 # continuation and flights run under one BLAS thread anyway (continuation/threads.py), with the same bits.
 for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_variable, "1")
+# pydantic looks for plugins in the entry points of every installed distribution when it builds its
+# first model (reading all their metadata); the CLI uses none (a user's setting wins).
+os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
 
 from airship_cli.cli.app import app, run_app  # noqa: E402  (after the BLAS threads are set)
 

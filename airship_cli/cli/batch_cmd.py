@@ -11,7 +11,6 @@ from typing import Annotated
 
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
 from airship_cli.cli.common import (
@@ -40,6 +39,8 @@ def _task_progress(console: Console, total: int, bar_enabled: bool, lines: bool)
                               + (f" — {outcome.error}" if outcome.error else ""), markup=False)
         yield line
         return
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn  # a bar only
+
     columns = (TextColumn("[bold]tasks"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
                TimeElapsedColumn())
     with Progress(*columns, console=console, transient=True) as bar:

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 
+import numpy as np
+
 from airship_cli.kernels import marks
 from airship_cli.kernels.keys import source_key
 from airship_cli.kernels.signatures import EXPORTS, MODULES, symbol
@@ -104,24 +106,53 @@ def kernel(fn: Callable | None = None, *, keyed_on: tuple = ()) -> Callable:
 
 def _ahead_of_time(module: types.ModuleType, entry: str, fn: Callable) -> Callable:
     """The variants of ``entry`` in ``module`` as one callable: the variant whose array dtypes and
-    dimensions the call's arrays have (the compiled code trusts them), else the JIT twin."""
+    dimensions the call's arrays have (the compiled code trusts them), else the JIT twin.
+
+    The check is generated code (``a.__class__ is ndarray and a.dtype is <dtype> and a.ndim == k`` per
+    array argument, about 0.1 µs each: a closure looping over a table cost ~5 µs per call); arrays of an
+    equal but not identical dtype, or subclasses, take the slower table lookup before the JIT twin."""
     variants = EXPORTS[entry]
-    table = {v.dispatch_key: getattr(module, symbol(entry, v)) for v in variants}
+    compiled = [getattr(module, symbol(entry, v)) for v in variants]
+    table = {v.dispatch_key: f for v, f in zip(variants, compiled, strict=True)}
     arrays = variants[0].arrays
     fallback: list[Callable] = []
 
-    def call(*args):
+    def slow(*args):
         try:
-            compiled = table[tuple([(args[i].dtype.char, args[i].ndim) for i in arrays])]
+            chosen = table[tuple([(args[i].dtype.char, args[i].ndim) for i in arrays])]
         except (KeyError, AttributeError, IndexError):
             if not fallback:
                 fallback.append(jit_twin(entry))
             return fallback[0](*args)
-        return compiled(*args)
+        return chosen(*args)
 
-    call.__name__, call.__qualname__, call.__doc__ = fn.__name__, fn.__qualname__, fn.__doc__
-    call.__module__, call.py_func, call.entry = fn.__module__, fn, entry
+    names = fn.__code__.co_varnames[:fn.__code__.co_argcount]
+    scope = {"ndarray": np.ndarray, "slow": slow}
+    lines = [f"def {fn.__name__}({', '.join(names)}):"]
+    for k, variant in enumerate(variants):
+        scope[f"f{k}"] = compiled[k]
+        tests = []
+        for i, (char, ndim) in zip(variant.arrays, variant.dispatch_key, strict=True):
+            scope[f"d{k}_{i}"] = np.dtype(char)
+            a = names[i]
+            tests.append(f"{a}.__class__ is ndarray and {a}.dtype is d{k}_{i} and {a}.ndim == {ndim}")
+        lines.append(f"    if {' and '.join(tests) or 'True'}:")
+        lines.append(f"        return f{k}({', '.join(names)})")
+    lines.append(f"    return slow({', '.join(names)})")
+    exec("\n".join(lines), scope)      # noqa: S102 (generated from the table of exports, no input)
+    call = scope[fn.__name__]
+    call.__qualname__, call.__doc__, call.__module__ = fn.__qualname__, fn.__doc__, fn.__module__
+    call.py_func, call.entry, call.variants = fn, entry, dict(zip((v.suffix for v in variants), compiled,
+                                                                  strict=True))
     return call
+
+
+def exact(kernel: Callable, suffix: str = "f8") -> Callable:
+    """The compiled variant ``suffix`` of ``kernel`` itself, without the check of the arrays' types, for a
+    caller that calls it many times with arguments it built of exactly those types (e.g. the ODE solver's
+    right-hand side); in JIT mode the dispatcher (it checks types in C)."""
+    variants = getattr(kernel, "variants", None)
+    return kernel if variants is None else variants[suffix]
 
 
 @cache

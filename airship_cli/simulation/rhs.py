@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from airship_cli.kernels.loader import kernel
+from airship_cli.kernels.loader import exact, kernel
 from airship_cli.model import atmosphere, names, state_derivative_12
 from airship_cli.model import equations as eq
 from airship_cli.model.atmosphere import isa_density
@@ -57,7 +57,7 @@ def compiled_rhs(P, law: np.ndarray, wind=(0.0, 0.0, 0.0)) -> CompiledRhs:
     ``controls.law_vector`` and a steady earth-axis ``wind`` [m/s]."""
     law = np.ascontiguousarray(law, float)
     wind = np.ascontiguousarray(np.asarray(wind, float).reshape(3))
-    return CompiledRhs(phase_rates, (eq.pack(P), law, wind))
+    return CompiledRhs(exact(phase_rates), (eq.pack(P), law, wind))     # arguments of exactly its types
 
 
 def make_rhs(P, controls_of, wind=(0.0, 0.0, 0.0), gust_of=None):

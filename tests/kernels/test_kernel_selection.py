@@ -5,6 +5,9 @@ from __future__ import annotations
 
 import importlib
 import importlib.machinery
+import os
+import subprocess
+import sys
 
 import pytest
 
@@ -64,3 +67,30 @@ def test_every_exported_entry_point_is_a_kernel_of_the_listed_modules():
     assert {entry.split(":")[0] for entry in EXPORTS} == set(MODULES)
     for entry in EXPORTS:          # each source module is hashed into the key
         assert entry.split(":")[0].removeprefix("airship_cli.").replace(".", "/") + ".py" in KERNEL_SOURCES
+
+
+def _info(mode: str) -> str:
+    out = subprocess.run([sys.executable, "-m", "airship_cli", "info"], capture_output=True, text=True, timeout=300,
+                         env={**os.environ, loader.MODE_VARIABLE: mode}, check=True)
+    return next(line for line in out.stdout.splitlines() if line.startswith("kernels: "))
+
+
+def test_info_says_jit_and_why_when_told_so():
+    line = _info("jit")
+    assert line.startswith(("kernels: JIT cached", "kernels: JIT cold", "kernels: JIT partly cached"))
+    assert line.endswith("(AIRSHIP_KERNELS=jit)")
+
+
+@pytest.mark.skipif(loader.selection().module is None, reason="no ahead-of-time kernels for these sources")
+def test_info_says_aot_when_the_module_matches_the_sources():
+    assert _info("auto") == f"kernels: AOT (built from these sources ({loader.module_name(keys.source_key())}))"
+
+
+def test_exact_gives_the_variant_itself_in_aot_mode_and_the_dispatcher_in_jit_mode():
+    from airship_cli.model import equations as eq
+
+    got = loader.exact(eq.derivative_columns)
+    if loader.selection().module is None:
+        assert got is eq.derivative_columns
+    else:
+        assert got is loader.selection().module.equations__derivative_columns__f8
