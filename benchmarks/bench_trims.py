@@ -101,6 +101,33 @@ def level_turn() -> list[tuple[str, float, float, int, int]]:
     return rows
 
 
+def run_parts() -> dict[str, float]:
+    """Where level_turn's ``run_continuation`` spends its time on the compiled path (CPU s, best of a few):
+    the start trim, the engine's two branches, their derived data (controls, outputs, feasibility, special
+    points, stitched), the spectra with the altitude mode, and the one-BLAS-thread guard around the run."""
+    from airship_cli.api import load_scenario
+    from airship_cli.continuation.threads import one_blas_thread
+    from airship_cli.maneuver import run as mrun
+    from airship_cli.maneuver.convert import to_trim_branch
+    from airship_cli.maneuver.problem import build_problem
+    from airship_cli.maneuver.stability import with_altitude_mode
+    from airship_cli.maneuver.stitch import stitch
+    from airship_cli.resources import scenarios_dir
+
+    scenario = load_scenario(scenarios_dir() / "level_turn.yaml")
+    mp = build_problem(scenario)
+    vehicle = mp.layout.vehicle
+    start, (u0, lam0) = _best(lambda: mrun.start_point(mp))
+    engine, branches = _best(_engine_branches(scenario))
+    derived, pieces = _best(lambda: [to_trim_branch(mp, b, label) for b, label in zip(branches, ("down", "up"),
+                                                                                        strict=True)])
+    stitched, main = _best(lambda: stitch(pieces, "main"))
+    altitude, _ = _best(lambda: with_altitude_mode(main, vehicle))
+    guard, _ = _best(one_blas_thread(lambda: None))
+    return {"start trim": start, "engine branches": engine, "derived data": derived + stitched,
+            "altitude spectra": altitude, "BLAS guard": guard}
+
+
 def _scenario_problem(name: str, extra: str = ""):
     from airship_cli.maneuver.problem import build_problem
     from airship_cli.resources import scenarios_dir
@@ -124,6 +151,39 @@ def lorenz() -> tuple[float, float, float, int]:
     times = [_best(lambda p=p: continue_branch(p, u0, rho0, settings), 7) for p in (generic, with_jacobian, engine)]
     assert len({t[1].n_points for t in times}) == 1
     return times[0][0], times[1][0], times[2][0], times[0][1].n_points
+
+
+def _per_call_us(function, number: int = 2000) -> float:
+    """Best of 5 of ``number`` calls, in microseconds of CPU per call."""
+    function()
+    best = float("inf")
+    for _ in range(5):
+        started = time.process_time()
+        for _ in range(number):
+            function()
+        best = min(best, time.process_time() - started)
+    return best / number * 1e6
+
+
+def lorenz_call_costs() -> dict[str, float]:
+    """What one call costs (µs) on the Lorenz branch's start: the generic scenario's residual (the user's f
+    through its checks) on one point and on the central-difference stencil (2·4 columns, one batched call), its
+    FD Jacobian through the engine's evaluator, and the engine example's residual and analytic Jacobian. The
+    user's f is plain numpy (np.stack of array expressions), the example's residual builds one small array from
+    scalars: this bounds what the generic path can reach whatever its overhead."""
+    from airship_cli.continuation import examples as ex
+    from airship_cli.continuation.problem import Evaluator
+
+    engine, u0, rho0 = ex.lorenz(rho0=2.0)
+    generic = _scenario_problem("lorenz.yaml")
+    X = np.append(u0, rho0)
+    stencil = np.repeat(X[:, None], 2 * X.size, axis=1)
+    ev_generic, ev_engine = Evaluator(generic), Evaluator(engine)
+    return {"user f, one point": _per_call_us(lambda: generic.residual(u0, rho0)),
+            "user f, 8 stencil columns": _per_call_us(lambda: generic.residual(stencil[:-1], stencil[-1])),
+            "generic FD Jacobian": _per_call_us(lambda: ev_generic.jacobian(X)),
+            "example residual": _per_call_us(lambda: engine.residual(u0, rho0)),
+            "example analytic Jacobian": _per_call_us(lambda: ev_engine.jacobian(X))}
 
 
 def brusselator() -> tuple[float, float, int]:
@@ -152,12 +212,17 @@ def main() -> None:
         print(f"  {label:26s} {whole:10.4f} {points / whole:8.0f} {engine:9.4f} {engine_points / engine:8.0f}"
               f"   {whole / whole0:4.1f}x (run) {engine / engine0:4.1f}x (engine)")
     print(f"  target >= {TRIMS_TARGET:.0f} trims/s")
+    parts = run_parts()
+    print("  the run's parts (ms CPU, compiled path): " + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in parts.items())
+          + f"; the rest {max(whole0 - sum(parts.values()), 0.0) * 1e3:.2f}")
     fd, analytic_f, engine, n = lorenz()
     print(f"Lorenz branch, {n} points: generic scenario (user f, FD Jacobian in one batched call) vs analytic")
     print(f"  generic, FD Jacobian         {n / fd:7.0f} pts/s")
     print(f"  same f + model.jacobian      {n / analytic_f:7.0f} pts/s   generic/this = {analytic_f / fd:.2f}")
     print(f"  engine example, analytic J   {n / engine:7.0f} pts/s   generic/this = {engine / fd:.2f}"
           f"   (target >= {GENERIC_TARGET})")
+    costs = lorenz_call_costs()
+    print("  per call (us): " + ", ".join(f"{k} {v:.1f}" for k, v in costs.items()))
     fd, engine, n = brusselator()
     print(f"Brusselator chain N = 8, {n} points: generic scenario (FD Jacobian, 34 columns in one call) vs analytic")
     print(f"  generic, FD Jacobian         {n / fd:7.0f} pts/s")
