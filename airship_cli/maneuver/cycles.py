@@ -28,7 +28,7 @@ from airship_cli.continuation.periodic import (
     continue_from_trajectory,
 )
 from airship_cli.errors import ConvergenceError, ScenarioError
-from airship_cli.maneuver.problem import ManeuverProblem
+from airship_cli.maneuver.problem import ManeuverProblem, domain_event
 from airship_cli.maneuver.result import ContinuationResult, SpecialPointRecord
 from airship_cli.model import equations as eq
 from airship_cli.results.records_curves import ManeuverCycles, OpenLoopEquilibria  # the records, re-exported here
@@ -165,11 +165,14 @@ def open_loop_equilibria(mp: ManeuverProblem, hopf: SpecialPointRecord,
 def equilibria_through(mp: ManeuverProblem, controls, x0, lam0: float, settings: CycleSettings | None = None,
                        max_points: int = 300) -> OpenLoopEquilibria:
     """The equilibrium branch at the fixed ``controls`` through the equilibrium nearest ``x0`` at
-    ``lam0`` (corrected there first), continued both ways within the settings' range."""
+    ``lam0`` (corrected there first), continued both ways within the settings' range; an airship's
+    ends at the edge of the model's domain, as the trim branches do (V = 0.5 m/s, an angle at 90°)."""
     cs = settings or CycleSettings()
+    events = (domain_event(),) if mp.layout is not None else ()
     st = ContinuationSettings(initial_step=cs.initial_step, min_step=cs.min_step, max_step=cs.max_step,
                               max_points=max_points, parameter_min=cs.parameter_min,
-                              parameter_max=cs.parameter_max, detectors=(FOLD,), compute_lyapunov=False)
+                              parameter_max=cs.parameter_max, detectors=(FOLD,), compute_lyapunov=False,
+                              events=events)
     problem = _equilibrium_problem(mp, fixed_controls_problem(mp, controls))
     down, up = continue_both_directions(problem, np.asarray(x0, dtype=float), float(lam0), st)
     parts = [(b.parameter[::-1], b.states()[::-1], b.eigenvalues[::-1], b.stable[::-1]) for b in (down,)]
