@@ -94,3 +94,14 @@ def test_exact_gives_the_variant_itself_in_aot_mode_and_the_dispatcher_in_jit_mo
         assert got is eq.derivative_columns
     else:
         assert got is loader.selection().module.equations__derivative_columns__f8
+
+
+def test_a_module_still_being_built_is_never_a_candidate(tmp_path):
+    """The build writes into a temporary folder of the package and renames the finished module into place:
+    neither that folder's files nor a partial file under another name are picked up."""
+    key = "6" * 16
+    (tmp_path / ".build-x").mkdir()
+    (tmp_path / ".build-x" / f"_aot_{key}{SUFFIX}").write_bytes(b"half")
+    (tmp_path / f"_aot_{key}{SUFFIX}.partial").write_bytes(b"half")
+    assert loader.built_modules(tmp_path) == []
+    assert "no compiled module" in loader.select("auto", key, tmp_path).reason
