@@ -1,8 +1,9 @@
 """`airship simulate scenarios/ascend.yaml` (the full §5.2 ascend, about 3.7 h of flight): the command end to
 end, its pieces, and each piece against a baseline measured in the same run.
 
-1. End to end: the command in a fresh process (warm caches, best of a few; wall and CPU), as a ratio to
-   the floor of a fresh `python -c "import numpy"` and against the issue's target (1.5 s).
+1. End to end: the command in a fresh process (warm caches: compiled kernels and Python's bytecode, as
+   an installed package has them; best of a few; wall and CPU), as a ratio to the floor of a fresh
+   `python -c "import numpy"` and against the issue's target (1.5 s).
 2. Its pieces, in one fresh process that does what the command does (CPU s; share of the whole): the
    interpreter, the imports (CLI, simulation, HDF5), loading the scenario, the trims and schedules (their
    continuations), the flight's step loop, the output columns, the rest of the flight (summaries, notes),
@@ -24,6 +25,7 @@ end, its pieces, and each piece against a baseline measured in the same run.
 from __future__ import annotations
 
 import json
+import os
 import resource
 import subprocess
 import sys
@@ -50,13 +52,19 @@ def _children_cpu() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
+def _user_env() -> dict[str, str]:
+    """The environment of a user's run: Python may write its bytecode (the warm-up run does), as an installed
+    package has it; ``PYTHONDONTWRITEBYTECODE`` would recompile every module edited since its last .pyc."""
+    return {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def _best_process(argv: list[str], repeats: int) -> tuple[float, float]:
     """(best wall s, best CPU s) of a fresh process running ``argv`` (after one warm-up run)."""
-    subprocess.run(argv, check=True, capture_output=True)
+    subprocess.run(argv, check=True, capture_output=True, env=_user_env())
     wall = cpu = float("inf")
     for _ in range(repeats):
         started, cpu0 = time.perf_counter(), _children_cpu()
-        subprocess.run(argv, check=True, capture_output=True)
+        subprocess.run(argv, check=True, capture_output=True, env=_user_env())
         wall = min(wall, time.perf_counter() - started)
         cpu = min(cpu, _children_cpu() - cpu0)
     return wall, cpu
@@ -108,7 +116,7 @@ def _pieces(out: str, repeats: int = 3) -> dict[str, float]:
     best: dict[str, float] | None = None
     for _ in range(repeats):
         done = subprocess.run([sys.executable, __file__, "--pieces", out], check=True, capture_output=True,
-                              text=True)
+                              text=True, env=_user_env())
         seconds = json.loads(done.stdout.strip().splitlines()[-1])
         if best is None or sum(seconds.values()) < sum(best.values()):
             best = seconds

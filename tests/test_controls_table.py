@@ -13,6 +13,7 @@ from airship_cli.model.names import CONTROLS, N_CONTROLS, OUTPUTS, STATES
 from airship_cli.resources import scenarios_dir
 from airship_cli.scenario.build import MAX_FREE
 from airship_cli.scenario.names import airship_names
+from airship_cli.simulation.controls import applied_law, constant_table
 from airship_cli.simulation.samples import sampled_columns
 from airship_cli.simulation.spec import Disturbances
 from airship_cli.units import dimension_of
@@ -64,7 +65,7 @@ def test_a_flights_sampled_controls_have_the_tables_width(n):
         y = np.tile(np.r_[12.0, np.zeros(10), -1000.0], (n, 1))
 
     vehicle = load_vehicle("stratospheric_gertler")
-    law = raw = (lambda t, h, rho: np.r_[0.2, np.zeros(N_CONTROLS - 1)])
-    columns = sampled_columns(Run, lambda t, y: np.zeros(12), raw, law, vehicle, Disturbances(), 12.0)
+    law = raw = applied_law(constant_table(np.r_[0.2, np.zeros(N_CONTROLS - 1)]), None)
+    columns = sampled_columns(Run, raw, law, vehicle, Disturbances(), 12.0)
     assert columns.control_names == CONTROL_NAMES
     assert columns.controls.shape == (n, N_CONTROLS) and columns.saturated.shape == (N_CONTROLS,)
