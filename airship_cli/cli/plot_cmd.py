@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 from typing import Annotated
@@ -17,6 +18,20 @@ FORMATS = ("png", "svg", "pdf")
 def _split(values: list[str] | None) -> list[str]:
     """``--y V --y alpha,beta`` -> ``["V", "alpha", "beta"]``."""
     return [part.strip() for value in values or [] for part in value.split(",") if part.strip()]
+
+
+def _limits(text: str | None, option: str) -> tuple[float, float] | None:
+    """``--xlim 0.05,0.2`` -> (0.05, 0.2); a clear InputError naming the option for anything else."""
+    if text is None:
+        return None
+    try:
+        lo, hi = (float(part) for part in text.split(","))
+    except ValueError:
+        raise InputError(f"expected LO,HI: two numbers in the axis's display units (e.g. 0.05,0.2), "
+                         f"got '{text}'", key=option) from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise InputError(f"expected finite LO < HI, got '{text}'", key=option)
+    return lo, hi
 
 
 def _as_path(output: str | None) -> tuple[Path | None, bool]:
@@ -95,12 +110,19 @@ def plot_command(
     overwrite: Annotated[bool, typer.Option("--overwrite", help="Replace existing images.")] = False,
     quiet: Annotated[bool, typer.Option("-q", "--quiet", help="Print nothing (the exit code tells).")] = False,
     verbose: Annotated[bool, typer.Option("-v", "--verbose", help="Also print each figure's title.")] = False,
+    xlim: Annotated[str | None, typer.Option(
+        "--xlim", metavar="LO,HI", help="x-axis limits of every panel, in the units the axis is labelled in "
+        "(deg, kg/m³, s …), e.g. --xlim=-1,1.")] = None,
+    ylim: Annotated[str | None, typer.Option(
+        "--ylim", metavar="LO,HI", help="y-axis limits of every panel, in the units the axis is labelled in; "
+        "best with --figure or --y.")] = None,
 ) -> None:
     """Plot result files: the default figures for their content, or chosen quantities overlaid."""
     from airship_cli.plotting import default_figures, quantity_figure, save_figure
     from airship_cli.results.hdf5_sim import read_any
 
     check_verbosity(verbose, quiet)
+    limits = {"xlim": _limits(xlim, "--xlim"), "ylim": _limits(ylim, "--ylim")}
     names = _split(y)
     if x is not None and not names:
         raise InputError("--x needs at least one --y", key="--x")
@@ -118,11 +140,11 @@ def plot_command(
     prefix = results[0].stem if len(results) == 1 else "overlay"
     select = _split(branch) or None
     if names:
-        fig = quantity_figure(loaded, x, names, labels, select)
+        fig = quantity_figure(loaded, x, names, labels, select, **limits)
         xname = x or ("time" if hasattr(loaded[0], "runs") else "parameter")
         jobs = [(fig, _one_target(output, f"{prefix}_{'-'.join(names)}_vs_{xname}", fmt, is_folder))]
     else:
-        figures = default_figures(loaded, labels, select)
+        figures = default_figures(loaded, labels, select, **limits)
         if not figures:
             raise InputError("the files hold nothing to plot (no branch or run with data)")
         if figure is not None:

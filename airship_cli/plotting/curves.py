@@ -18,6 +18,7 @@ from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.continuation.kinds import kinds
 from airship_cli.plotting import style
 from airship_cli.plotting.labels import LABEL_GID
+from airship_cli.plotting.phase_labels import PHASE_LABEL_GID
 from airship_cli.plotting.sources import Quantity, Source, point_value
 
 
@@ -141,7 +142,7 @@ def draw_phases(ax, source: Source, color: str, names: bool) -> None:
                        label=f"_phase {phase.name}")
         if names:
             ax.text(phase.t_start, 1.01, f" {phase.name}", transform=ax.get_xaxis_transform(),
-                    ha="left", va="bottom", fontsize=7, color=color, clip_on=False)
+                    ha="left", va="bottom", fontsize=7, color=color, clip_on=False, gid=PHASE_LABEL_GID)
     for start, end in source.gusts:
         ax.axvspan(start, end, color=GUST_COLOR, alpha=0.35, linewidth=0, zorder=0, label="_gust")
 

@@ -171,21 +171,22 @@ def orbits_figure(record, title: str, symbols: bool = True) -> Figure:
     fig = new_figure(grid_height(2, 2))
     fig.suptitle(f"{title}: cycles {record.name} in phase space and over one period")
     plane, times = grid(fig, 2, 2)
+    time_unit = " s" if symbols else ""   # the airship's time is in seconds; a generic model's has no unit
     for c, row in enumerate(_picked(len(b))):
         U = b.profiles[row]
         lam = display_values(b.parameter[row], record.parameter_unit)
         style = STABLE_STYLE if b.stable[row] else UNSTABLE_STYLE
         unit = unit_label(record.parameter_unit)
         label = (f"{symbol(b.parameter_name, symbols)} = {float(lam):.4g}{'' if unit == '-' else ' ' + unit}, "
-                 f"T = {b.period[row]:.4g} s")
+                 f"T = {b.period[row]:.4g}{time_unit}")
         plane.plot(display_values(U[:, i], record.state_units[i]), display_values(U[:, j], record.state_units[j]),
                    style, color=color(c), lw=1.2, label=label)
         times.plot(b.node_times[row] * b.period[row], display_values(U[:, i], record.state_units[i]), style,
                    color=color(c), lw=1.2)
     plane.set_xlabel(axis_label(b.state_names[i], record.state_units[i], symbols))
     plane.set_ylabel(axis_label(b.state_names[j], record.state_units[j], symbols))
-    plane.legend(loc="best")
-    times.set_xlabel(axis_label("time", "s", True))
+    fitting_legend(fig, plane.get_lines())   # below the panels: never over an orbit
+    times.set_xlabel("t [s]" if symbols else "t")   # a generic model declares no time unit: t, unitless
     times.set_ylabel(axis_label(b.state_names[i], record.state_units[i], symbols))
     return fig
 

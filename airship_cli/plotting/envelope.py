@@ -63,5 +63,5 @@ def envelope_figure(summary: Any, title: str) -> Figure:
             ax.legend(handles=[ax.lines[2 * i + 1] for i in range(len(series))],
                       labels=[text for text, _ in series], loc="best")
     fig.legend(handles=handles, labels=["among stable feasible trims", "among feasible trims"],
-               loc="lower center", ncol=2)
+               loc="outside lower center", ncol=2, frameon=False)   # below the x labels, never on them
     return fig

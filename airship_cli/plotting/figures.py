@@ -11,6 +11,7 @@ from airship_cli.errors import InputError
 from airship_cli.plotting.bifurcation import continuation_figures
 from airship_cli.plotting.cycles import cycle_figures
 from airship_cli.plotting.envelope import is_batch_summary, summary_figure
+from airship_cli.plotting.framing import apply_limits, frame_curve_figures
 from airship_cli.plotting.panels import panel_figure
 from airship_cli.plotting.sources import BRANCH, RUN, Source, has, quantity, sources
 from airship_cli.plotting.style import plot_context, symbol
@@ -28,6 +29,7 @@ def _without_summaries(results: list[Any], labels: Sequence[str] | None) -> tupl
     return [results[i] for i in keep], (None if labels is None else [labels[i] for i in keep])
 
 
+Limits = tuple[float, float] | None   # (low, high) of an axis, display units
 TITLE_NAMES = 3     # more files than this are counted in a title, not listed (the legend names them)
 
 
@@ -39,7 +41,8 @@ def _title(results: Sequence[Any], labels: Sequence[str] | None) -> str:
 
 
 def default_figures(results: Any, labels: Sequence[str] | None = None,
-                    select: Sequence[str] | None = None) -> dict[str, Figure]:
+                    select: Sequence[str] | None = None, xlim: Limits = None,
+                    ylim: Limits = None) -> dict[str, Figure]:
     """The default set of figures, by name, for one result or several overlaid.
 
     Continuation results give ``states``, ``controls`` (freed controls) and, for turns,
@@ -47,8 +50,16 @@ def default_figures(results: Any, labels: Sequence[str] | None = None,
     ``curves`` (the two-parameter diagram, ``curves_2`` … per further pair of parameters);
     simulation results give ``trajectory`` and ``time_histories``. Branches with
     different continuation parameters get separate figures (``states_<parameter>``, ...).
-    ``select`` keeps only the branches/runs of these names.
+    ``select`` keeps only the branches/runs of these names; ``xlim``/``ylim`` (display units) set
+    the limits of every 2-D panel.
     """
+    figures = _default_figures(results, labels, select)
+    apply_limits(figures.values(), xlim, ylim)
+    return figures
+
+
+def _default_figures(results: Any, labels: Sequence[str] | None,
+                     select: Sequence[str] | None) -> dict[str, Figure]:
     results = _as_list(results)
     summaries = [r for r in results if is_batch_summary(r)]
     results, labels = _without_summaries(results, labels)
@@ -78,18 +89,28 @@ def default_figures(results: Any, labels: Sequence[str] | None = None,
                 for key, fig in cycle_figures(r, r.scenario_name or "result").items():
                     figures[key + suffix] = fig
             if getattr(r, "curves", None):   # two-parameter curves (issue 15): one diagram per parameter pair
-                for key, fig in curve_figures(r, r.scenario_name or "result", summaries).items():
+                diagrams = curve_figures(r, r.scenario_name or "result", summaries)
+                frame_curve_figures(list(diagrams.values()), r.curves.values(), summaries)
+                for key, fig in diagrams.items():
                     figures[key + suffix] = fig
         return figures
 
 
 def quantity_figure(results: Any, x: str | None, y_list: Sequence[str], labels: Sequence[str] | None = None,
-                    select: Sequence[str] | None = None) -> Figure:
+                    select: Sequence[str] | None = None, xlim: Limits = None, ylim: Limits = None) -> Figure:
     """One panel per name of ``y_list`` against ``x``, every branch/run of every result overlaid.
 
     ``x`` defaults to the continuation parameter (branches) or time (runs). Unknown names raise
-    :class:`~airship_cli.errors.InputError` listing the valid ones.
+    :class:`~airship_cli.errors.InputError` listing the valid ones. ``xlim``/``ylim`` (display units)
+    set the limits of every panel.
     """
+    fig = _quantity_figure(results, x, y_list, labels, select)
+    apply_limits([fig], xlim, ylim)
+    return fig
+
+
+def _quantity_figure(results: Any, x: str | None, y_list: Sequence[str], labels: Sequence[str] | None,
+                     select: Sequence[str] | None) -> Figure:
     results, labels = _without_summaries(_as_list(results), labels)
     if not y_list:
         raise InputError("name at least one quantity to plot", key="--y")

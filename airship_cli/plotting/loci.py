@@ -18,6 +18,7 @@ from matplotlib.lines import Line2D
 from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.plotting import style
 from airship_cli.plotting.curves import fitting_legend
+from airship_cli.plotting.palette import distinct_colours, distinct_markers
 from airship_cli.plotting.sweep_series import key_axis_label, key_values, sweep_series
 
 TURN_RATE_FLOOR = 1e-6   # rad/s: a sweep with no |ψ̇| above this anywhere does not turn
@@ -68,6 +69,9 @@ def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figur
     [ax] = style.grid(fig, 1, 1)
     groups = sweep_series(summary, np.ones(x_si.shape, dtype=bool))
     series = sorted(_series(summary).items())
+    # every kind and limit its own colour and marker (two SAT limits share the kind's in the table)
+    colours = distinct_colours([style.point_style(kind)[1] if rank == 0 else None for (kind, _, rank), _ in series])
+    markers = distinct_markers([style.point_style(kind)[0] for (kind, _, _), _ in series])
     handles = []
     for g, (_, rows) in enumerate(groups):
         members = set(rows.tolist())
@@ -75,12 +79,12 @@ def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figur
             points = sorted((p for p in points if p[0] in members), key=lambda p: x_si[p[0]])
             if not points:
                 continue
-            colour = _colour(kind, rank, k, g, len(groups))
-            _draw_locus(ax, keys[0], x_si, x_unit, p_unit, points, kind, name, rank, colour,
+            colour = colours[k] if len(groups) == 1 else style.color(g)   # more keys: a colour per group
+            _draw_locus(ax, keys[0], x_si, x_unit, p_unit, points, kind, name, rank, (colour, markers[k]),
                         "-" if rank == 0 or len(groups) == 1 else ":")
             if g == 0 or len(groups) > 1 and not any(h.get_label() == _what(kind, name, rank) for h in handles):
                 handles.append(Line2D([], [], color=colour if len(groups) == 1 else "black",
-                                      marker=style.point_style(kind)[0], markeredgecolor="black",
+                                      marker=markers[k], markeredgecolor="black",
                                       label=_what(kind, name, rank)))
     if len(groups) > 1:   # the colours name the further keys' values
         handles += [Line2D([], [], color=style.color(g), lw=2.0, label=text) for g, (text, _) in enumerate(groups)]
@@ -105,17 +109,10 @@ def _what(kind: str, name: str, rank: int) -> str:
     return (name if row.named else row.locus_text) + (f" ({rank + 1})" if rank else "")
 
 
-def _colour(kind: str, rank: int, k: int, group: int, groups: int) -> str:
-    """One sweep key: the kind's colour (the first rank), else a colour per curve; more keys: per group."""
-    if groups > 1:
-        return style.color(group)
-    return style.point_style(kind)[1] if rank == 0 else style.color(k)
-
-
-def _draw_locus(ax, key, x_si, x_unit, p_unit, points, kind, name, rank, colour, line) -> None:
+def _draw_locus(ax, key, x_si, x_unit, p_unit, points, kind, name, rank, look, line) -> None:
+    colour, marker = look
     xs, _ = key_values(key, [x_si[r] for r, _, _ in points], x_unit)
     ys = style.display_values([p for _, p, _ in points], p_unit)
-    marker = style.point_style(kind)[0]
     ax.plot(xs, ys, line, color=colour, linewidth=1.4, label=f"_locus {kind} {name} {rank}")
     for (_, _, crit), px, py in zip(points, xs, ys, strict=True):
         ax.plot([px], [py], linestyle="none", marker=marker, markersize=6, markeredgecolor="black",

@@ -12,6 +12,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from airship_cli.plotting import curves, style
+from airship_cli.plotting.framing import resolution_span, shown_resolution
 from airship_cli.plotting.sources import BRANCH, EIGEN, Source, has, quantity
 
 
@@ -19,6 +20,7 @@ def _panel(ax, srcs: Sequence[Source], xname: str | None, yname: str, first_row:
     kinds: set[str] = set()
     ylabel = None
     xlabel = None
+    shown = None
     labelled: set = set()
     for i, src in enumerate(srcs):
         xn = xname or src.default_x
@@ -26,6 +28,7 @@ def _panel(ax, srcs: Sequence[Source], xname: str | None, yname: str, first_row:
             continue
         x = quantity(src, xn, "--x")
         y = quantity(src, yname, "--y")
+        shown = y
         xlabel, ylabel = xlabel or x.label, ylabel or y.label
         if src.kind == BRANCH and (x.name in EIGEN or y.name in EIGEN):
             kinds |= curves.draw_eigenvalues(ax, src, x, y, style.color(i))
@@ -43,23 +46,26 @@ def _panel(ax, srcs: Sequence[Source], xname: str | None, yname: str, first_row:
         ax.text(0.5, 0.5, f"no {yname} stored", transform=ax.transAxes, ha="center", va="center")
     ax.set_xlabel(xlabel or "")
     ax.set_ylabel(ylabel or yname)
-    _steady_axis(ax)
+    if not _steady_axis(ax) and shown is not None:   # noise-level (1e-8 deg): on a minimum span, said so
+        resolution_span(ax, shown_resolution(shown), shown.label.partition(" [")[2].rstrip("]"))
     return kinds
 
 
 FLAT = 1e-9  # a quantity that varies less than this (relative) is drawn as constant
 
 
-def _steady_axis(ax) -> None:
-    """Show a constant quantity (e.g. p = r = 0 to rounding) as a flat line around its value."""
+def _steady_axis(ax) -> bool:
+    """Show a constant quantity (e.g. p = r = 0 to rounding) as a flat line around its value (True)."""
     lo, hi = ax.dataLim.intervaly
     if not (np.isfinite(lo) and np.isfinite(hi)):
-        return
+        return False
     scale = max(abs(lo), abs(hi))
     if hi - lo <= FLAT * max(1.0, scale):
         mid = 0.0 if scale < FLAT else 0.5 * (lo + hi)
         half = max(1.0, 0.1 * abs(mid))
         ax.set_ylim(mid - half, mid + half)
+        return True
+    return False
 
 
 def constant_value(srcs: Sequence[Source], name: str) -> tuple[float, str] | None:

@@ -8,6 +8,7 @@ from matplotlib.figure import Figure
 
 from airship_cli.errors import RunError
 from airship_cli.plotting.labels import separate_labels
+from airship_cli.plotting.phase_labels import separate_phase_labels
 from airship_cli.plotting.style import DPI, plot_context
 from airship_cli.results.atomic import atomic_path
 
@@ -34,6 +35,7 @@ def save_figure(fig: Figure, path: str | Path, fmt: str | None = None, *, overwr
         raise ValueError(f"unknown figure format {fmt!r}; use one of {', '.join(FORMATS)}")
     with plot_context():
         separate_labels(fig)
+        separate_phase_labels(fig)
         try:
             with atomic_path(path, overwrite) as tmp:
                 # the temporary name ends in .tmp: the format is given, never guessed from it

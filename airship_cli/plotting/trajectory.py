@@ -14,6 +14,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from airship_cli.plotting import curves, style
+from airship_cli.plotting.framing import MIN_SPAN_RESOLUTIONS, RESOLUTION_SI
 from airship_cli.plotting.panels import ordered_union, panel_figure
 from airship_cli.plotting.sources import Source, has
 
@@ -67,6 +68,19 @@ def _draw_run(axes, src: Source, color: str) -> None:
     curves.draw_phases(profile, src, color, names=False)
 
 
+def _equal_ground_spans(ax3d, srcs: Sequence[Source]) -> None:
+    """North and east on one span (the larger, at least ten position resolutions) around their middles:
+    a straight path with noise-level sideways drift (1e-8 m) is drawn straight, not magnified to jags."""
+    north = np.concatenate([_positions(s)[1] for s in srcs])
+    east = np.concatenate([_positions(s)[2] for s in srcs])
+    spans = [float(np.ptp(v[np.isfinite(v)])) if np.isfinite(v).any() else 0.0 for v in (north, east)]
+    half = 0.5 * max(*spans, MIN_SPAN_RESOLUTIONS * RESOLUTION_SI["m"])
+    for values, set_lim in ((north, ax3d.set_xlim), (east, ax3d.set_ylim)):
+        finite = values[np.isfinite(values)]
+        mid = 0.5 * (float(finite.min()) + float(finite.max())) if finite.size else 0.0
+        set_lim(mid - half, mid + half)
+
+
 def trajectory_figure(srcs: Sequence[Source], title: str) -> Figure:
     fig = style.new_figure(TRAJECTORY_HEIGHT_IN)
     spec = fig.add_gridspec(2, 2, width_ratios=(1.15, 1.0))
@@ -79,6 +93,7 @@ def trajectory_figure(srcs: Sequence[Source], title: str) -> Figure:
     ax3d.set_ylabel(LABEL_EAST)
     ax3d.set_zlabel(LABEL_ALTITUDE)
     ax3d.set_title("flight path")
+    _equal_ground_spans(ax3d, srcs)
     ax3d.set_aspect("equalxy")
     ax3d.set_box_aspect(None, zoom=0.88)
     track.set_xlabel(LABEL_EAST)

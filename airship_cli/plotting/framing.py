@@ -1,0 +1,151 @@
+"""What an axes frames: the data a figure is about, not everything it also draws.
+
+- :func:`frame_window`: the x window of the data a figure is about (the cycles of a cycle figure)
+  padded, the y range of every line inside that window (the part of the branch around them);
+- :func:`frame_y`: a y range around given values (the curves and codimension-2 points of a
+  two-parameter diagram), only ever narrowing what autoscaling chose;
+- :func:`resolution_span`: a channel that varies less than a physical resolution (noise-level
+  lateral states of a longitudinal flight, ~1e-8 deg) drawn on a minimum span, said so on the axis;
+- :func:`apply_limits`: the limits a user asks for (``airship plot --xlim/--ylim``, display units).
+
+Plotting never computes results: these only read what the axes or the records already hold.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from airship_cli.plotting.box_place import place_box
+from airship_cli.plotting.style import display_values
+from airship_cli.plotting.sweep_overlay import sweep_locus
+
+WINDOW_PAD = 0.35      # the cycles' window widened by this fraction of its width on each side
+Y_PAD = 0.08           # y ranges widened by this fraction of their height on each side
+FLAT_NOTE_GID = "below-resolution-note"
+
+# The smallest variation of a channel worth showing (SI): a tenth of what a flight-test sensor
+# resolves (1e-3 deg, 1e-3 deg/s, 1 mm/s, 1 cm). A channel varying less is noise-level.
+RESOLUTION_SI = {"rad": np.radians(1e-3), "rad/s": np.radians(1e-3), "m/s": 1e-3, "m": 1e-2}
+MIN_SPAN_RESOLUTIONS = 10.0   # a below-resolution channel is drawn on ten resolutions
+
+
+def _finite(values) -> np.ndarray:
+    v = np.asarray(values, dtype=float).ravel()
+    return v[np.isfinite(v)]
+
+
+def padded(lo: float, hi: float, pad: float, floor: float = 0.0) -> tuple[float, float]:
+    """(lo, hi) widened by ``pad`` of its width on each side (a zero width: by ``floor``, else 1)."""
+    width = hi - lo
+    margin = pad * width if width > 0 else (floor or max(1.0, abs(lo)) * 0.05)
+    return lo - margin, hi + margin
+
+
+def _data_lines(ax) -> list:
+    """The axes' lines in data coordinates (not an axvline's phase boundary, in axes coordinates)."""
+    return [line for line in ax.get_lines() if line.get_transform() == ax.transData]
+
+
+def frame_window(ax, x_values, pad: float = WINDOW_PAD) -> None:
+    """x: the span of ``x_values`` widened by ``pad`` on each side (no further than any line is drawn);
+    y: the range of every line's points inside that x window (padded by Y_PAD)."""
+    x = _finite(x_values)
+    if x.size == 0:
+        return
+    lo, hi = padded(float(x.min()), float(x.max()), pad)
+    drawn = _finite(np.concatenate([np.asarray(line.get_xdata(), dtype=float).ravel() for line in _data_lines(ax)]
+                                   or [x]))
+    lo, hi = max(lo, min(float(drawn.min()), float(x.min()))), min(hi, max(float(drawn.max()), float(x.max())))
+    ys = []
+    for line in _data_lines(ax):
+        lx = np.asarray(line.get_xdata(), dtype=float)
+        ly = np.asarray(line.get_ydata(), dtype=float)
+        if lx.shape != ly.shape or lx.size == 0:
+            continue
+        inside = (lx >= lo) & (lx <= hi) & np.isfinite(ly)
+        ys.append(ly[inside])
+    y = np.concatenate(ys) if ys else np.empty(0)
+    ax.set_xlim(lo, hi)
+    if y.size:
+        ax.set_ylim(*padded(float(y.min()), float(y.max()), Y_PAD))
+
+
+def frame_y(ax, y_values, pad: float = Y_PAD) -> None:
+    """y: the range of ``y_values`` padded, when that is narrower than the current limits."""
+    y = _finite(y_values)
+    if y.size == 0:
+        return
+    lo, hi = padded(float(y.min()), float(y.max()), pad)
+    now_lo, now_hi = ax.get_ylim()
+    ax.set_ylim(max(lo, min(now_lo, now_hi)), min(hi, max(now_lo, now_hi)))
+
+
+def shown_resolution(quantity) -> float:
+    """RESOLUTION_SI of a drawn quantity's unit in the units it is drawn in (0: no resolution known)."""
+    res = RESOLUTION_SI.get(quantity.si_unit)
+    if res is None:
+        return 0.0
+    zero, one = quantity.to_shown(np.array([0.0, res]))
+    return float(abs(one - zero))
+
+
+def resolution_span(ax, shown_resolution: float, unit_text: str) -> bool:
+    """A channel whose drawn values vary less than ``shown_resolution`` (display units) is drawn on
+    MIN_SPAN_RESOLUTIONS of it around its mean, with a note in the axes; True when it was."""
+    ys = [_finite(line.get_ydata()) for line in _data_lines(ax) if np.size(line.get_ydata()) > 1]
+    y = np.concatenate(ys) if ys else np.empty(0)
+    if y.size == 0 or not shown_resolution > 0 or float(np.ptp(y)) >= shown_resolution:
+        return False
+    mid = 0.5 * (float(y.min()) + float(y.max()))
+    half = 0.5 * MIN_SPAN_RESOLUTIONS * shown_resolution
+    ax.set_ylim(mid - half, mid + half)
+    unit = "" if unit_text in ("", "-") else f" {unit_text}"
+    ax.text(0.5, 0.97, f"varies {float(np.ptp(y)):.1g}{unit}: below the resolution {shown_resolution:g}{unit}",
+            transform=ax.transAxes, ha="center", va="top", fontsize=7, color="0.35", gid=FLAT_NOTE_GID)
+    return True
+
+
+def curve_groups(curves) -> list[list]:
+    """The curves by their pair of parameters, in the order :func:`.two_parameter.curve_figures` draws
+    them (``curves``, ``curves_2`` …)."""
+    pairs: dict[tuple[str, str], list] = {}
+    for curve in curves:
+        pairs.setdefault(tuple(curve.parameter_names), []).append(curve)
+    return list(pairs.values())
+
+
+def frame_curves(ax, group: Sequence, sweeps: Sequence = ()) -> None:
+    """The two-parameter diagram's y axis (the branch parameter) on its curves, their codimension-2
+    points and the sweeps' points laid over them, not the whole branch the shaded envelope spans."""
+    unit = group[0].parameter_units[0]
+    values = [np.asarray(c.parameters, float)[:, 0] for c in group]
+    values += [np.asarray(p.parameters, float)[:1] for c in group for p in c.special_points]
+    for summary in sweeps:
+        for curve in group:
+            locus = sweep_locus(summary, curve)
+            if locus is not None:
+                values.append(np.asarray(locus.p1, float))
+    frame_y(ax, display_values(np.concatenate(values), unit))
+
+
+def frame_curve_figures(figures: Sequence, curves, sweeps: Sequence = ()) -> None:
+    """:func:`frame_curves` on every diagram of :func:`.two_parameter.curve_figures` (its one axes)."""
+    for fig, group in zip(figures, curve_groups(curves), strict=True):
+        ax = fig.axes[0]
+        frame_curves(ax, group, sweeps)
+        for box in [t for t in ax.texts if t.get_bbox_patch() is not None]:   # placed again in the new frame
+            place_box(fig, ax, box, ax.get_legend())
+
+
+def apply_limits(figures: Sequence, xlim: tuple[float, float] | None, ylim: tuple[float, float] | None) -> None:
+    """The user's limits on every 2-D panel of ``figures`` (3-D axes keep theirs)."""
+    for fig in figures:
+        for ax in fig.axes:
+            if getattr(ax, "name", "") == "3d":
+                continue
+            if xlim is not None:
+                ax.set_xlim(*xlim)
+            if ylim is not None:
+                ax.set_ylim(*ylim)
