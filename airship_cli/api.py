@@ -7,7 +7,7 @@
 >>> again = api.read_result("level_turn.h5")
 >>> stable = api.intervals(again.branches["main"], "stable")   # parameter_from/_to (SI) and unit
 >>> hopf = next(p for p in result.branches["main"].special_points if p.kind == "H")
->>> curve = api.follow_curve(result, hopf, "beta_deg", (-35.0, -5.0))   # its Hopf curve in (δe, β)
+>>> curve = api.follow_curve(result, hopf, "beta_deg", (-35.0, -5.0))   # its Hopf curve in (δe, β), both ways
 >>> cycles = api.follow_cycles(scenario, result, "H1")   # its limit cycles (open loop): .branch.period …
 
 Open-loop flights the same way:
@@ -27,6 +27,7 @@ from airship_cli.lazy import lazy_exports
 
 if TYPE_CHECKING:
     from airship_cli.maneuver import ContinuationResult, TrimBranch
+    from airship_cli.maneuver.curves import ManeuverCurve
     from airship_cli.maneuver.cycles import ManeuverCycles
     from airship_cli.maneuver.intervals import LocatedInterval
     from airship_cli.scenario import Scenario
@@ -36,7 +37,7 @@ if TYPE_CHECKING:
 # flight module unless its scenario asks for one (issue 14).
 __getattr__, _, _EXPORTS = lazy_exports(__name__, {
     "airship_cli.maneuver": ("ContinuationResult", "TrimBranch", "designed_points", "run_continuation"),
-    "airship_cli.maneuver.curves": ("ManeuverCurve", "follow_curve"),
+    "airship_cli.maneuver.curves": ("ManeuverCurve",),
     "airship_cli.maneuver.cycles": ("ManeuverCycles",),
     "airship_cli.maneuver.intervals": ("LocatedInterval",),
     "airship_cli.results": ("read_result", "write_result"),
@@ -72,6 +73,31 @@ def cycles_from_flight(scenario: Scenario, flight: str | Path, run: str = "", ph
     mp = build_problem(scenario)
     return from_flight(mp, read_flight_phase(str(flight), run, phase, "cycles_from_flight", scenario.source),
                        name, settings, "cycles_from_flight")
+
+
+_DIRECTIONS = {"both": (1, -1), "up": (1,), "down": (-1,), 1: (1,), -1: (-1,)}
+
+
+def follow_curve(result, point, parameter: str, range: tuple[float, float], *, direction: str | int = "both",
+                 max_points: int | None = None, name: str | None = None, scenario: Scenario | None = None,
+                 settings=None) -> ManeuverCurve:
+    """Continue the LP, H or SAT ``point`` of a branch of ``result`` (or of the scenario that made it) in the
+    second parameter ``parameter`` (a key with its unit, e.g. ``density_kgpm3``) over ``range`` (in that
+    key's unit). ``direction`` is the scenario file's: ``"both"`` (the default, as in a ``curves:`` entry:
+    both halves from the point, joined), ``"up"`` (the second parameter grows) or ``"down"``; +1 and -1
+    are ``"up"`` and ``"down"``. ``settings``, a :class:`~airship_cli.continuation.ContinuationSettings`,
+    replaces the scenario's (its direction is set per half)."""
+    from dataclasses import replace
+
+    from airship_cli.maneuver.curves import follow_curve as follow
+    from airship_cli.maneuver.curves import joined
+
+    if direction not in _DIRECTIONS:
+        raise ValueError(f"direction must be 'both', 'up' or 'down' (or +1, -1), got {direction!r}")
+    pieces = [follow(result, point, parameter, range, direction=d, max_points=max_points, name=name,
+                     scenario=scenario, settings=None if settings is None else replace(settings, direction=d))
+              for d in _DIRECTIONS[direction]]
+    return pieces[0] if len(pieces) == 1 else joined(pieces[1], pieces[0])
 
 
 def intervals(branch: TrimBranch, what: str = "stable") -> list[LocatedInterval]:
@@ -115,7 +141,7 @@ def continue_scenario(path: str | Path, output: str | Path | None = None, overwr
     return result
 
 
-__all__ = sorted([*_EXPORTS, "continue_scenario", "cycles_from_flight", "follow_cycles", "intervals",
+__all__ = sorted([*_EXPORTS, "continue_scenario", "cycles_from_flight", "follow_curve", "follow_cycles", "intervals",
                   "simulate_scenario"])
 
 
