@@ -15,6 +15,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from airship_cli.maneuver.result import DesignMargin, TrimBranch
+from airship_cli.units import display_text
 
 
 @dataclass(frozen=True)
@@ -105,13 +106,55 @@ def with_design_data(branch: TrimBranch, scenario, vehicle) -> TrimBranch:
     return replace(branch, design_margin=margin, aero_valid=aero_validity(branch, vehicle))
 
 
-# (criterion, label, quantity, pick) ; pick: "min" / "max" of the value (turn ones in magnitude)
+# (criterion, label, quantity, pick, is_turn); pick: "min" / "max" of the value (turn ones in magnitude). A
+# label takes its first criterion whose quantity varies over the pool: a quantity held fixed (the throttle of
+# a climb at full throttle, V of a speed-constrained climb) has its extreme at every trim, so it would pick
+# an arbitrary one; with the throttle held the energy rate is the power, and with both held there is no
+# minimum-energy point
 _CRITERIA = (
     ("minimum throttle", "minimum energy", "throttle", "min", False),
+    ("minimum power", "minimum energy", "power", "min", False),
     ("maximum airspeed", "minimum time", "V", "max", False),
     ("minimum turn radius", "tightest turn", "turn_radius", "min", True),
     ("maximum turn rate", "fastest turn", "turn_rate", "max", True),
 )
+HELD_RTOL = 1e-9   # a quantity within this (relative) spread over the pool is held fixed
+
+
+def _held(values: np.ndarray, ok: np.ndarray) -> bool:
+    """Whether a quantity is the same at every trim of the pool (two or more)."""
+    v = values[ok & np.isfinite(values)]
+    return v.size > 1 and float(np.ptp(v)) <= HELD_RTOL * (1.0 + float(np.max(np.abs(v))))
+
+
+def design_notes(branch: TrimBranch, margin: DesignMargin | None = None) -> list[str]:
+    """What :func:`designed_points` chose instead of, or left out for, a quantity held fixed on ``branch``
+    (``'minimum energy' is the minimum power: throttle is held at 1``)."""
+    ok = design_pool(branch, margin)
+    if not ok.any():
+        return []
+    names, turning = set(branch.quantity_names()), _turning(branch, ok)
+    chosen = {p.label: p.criterion for p in designed_points(branch, margin=margin)}
+    notes = []
+    for label in dict.fromkeys(row[1] for row in _CRITERIA):
+        rows = [row for row in _CRITERIA if row[1] == label and row[2] in names and (turning or not row[4])]
+        held = [f"{q} is held at {display_text(float(branch.column(q)[0][ok][0]), branch.column(q)[1])}"
+                for _, _, q, _, _ in rows if _held(branch.column(q)[0], ok)]
+        if not held:
+            continue
+        if label not in chosen:
+            notes.append(f"designed points of branch {branch.name}: no '{label}' point: {' and '.join(held)}")
+        elif chosen[label] != rows[0][0]:
+            notes.append(f"designed points of branch {branch.name}: '{label}' is the {chosen[label]}: "
+                         f"{' and '.join(held)}")
+    return notes
+
+
+def _turning(branch: TrimBranch, ok: np.ndarray, turn_rate_floor: float = 1e-6) -> bool:
+    if "turn_rate" not in set(branch.quantity_names()):
+        return False
+    rate, _ = branch.column("turn_rate")
+    return bool(np.nanmax(np.abs(rate[ok])) > turn_rate_floor)
 
 
 def designed_points(branch: TrimBranch, turn_rate_floor: float = 1e-6,
@@ -122,19 +165,19 @@ def designed_points(branch: TrimBranch, turn_rate_floor: float = 1e-6,
     if not ok.any():
         return []
     names = set(branch.quantity_names())
-    turning = False
-    if "turn_rate" in names:
-        rate, _ = branch.column("turn_rate")
-        turning = bool(np.nanmax(np.abs(rate[ok])) > turn_rate_floor)
-    points = []
+    turning = _turning(branch, ok, turn_rate_floor)
+    points, labels = [], set()
     for criterion, label, quantity, pick, is_turn in _CRITERIA:
-        if quantity not in names or (is_turn and not turning):
+        if quantity not in names or (is_turn and not turning) or label in labels:
             continue
         values, _ = branch.column(quantity)
         values = np.abs(values) if is_turn else values
+        if _held(values, ok):
+            continue
         masked = np.where(ok & np.isfinite(values), values, np.nan)
         if np.all(np.isnan(masked)):
             continue
+        labels.add(label)
         index = int(np.nanargmin(masked) if pick == "min" else np.nanargmax(masked))
         eig = branch.eigenvalues[index:index + 1]
         points.append(DesignedPoint(criterion, label, index, float(branch.parameter[index]),

@@ -21,7 +21,7 @@ from airship_cli.continuation import (
 from airship_cli.continuation.detectors import detectors_for
 from airship_cli.continuation.threads import one_blas_thread
 from airship_cli.errors import ConvergenceError, RunError
-from airship_cli.maneuver.analysis import with_design_data
+from airship_cli.maneuver.analysis import design_notes, with_design_data
 from airship_cli.maneuver.convert import to_trim_branch
 from airship_cli.maneuver.influence import influence_warnings
 from airship_cli.maneuver.problem import ManeuverProblem, build_problem
@@ -97,6 +97,7 @@ def run_continuation(scenario: Scenario, progress: Progress | None = None) -> Co
     branches = {key: with_design_data(b, scenario, mp.layout.vehicle if mp.layout else None)
                 for key, b in branches.items()}
     warnings += turn_warnings(scenario, branches)
+    warnings += [note for b in branches.values() for note in design_notes(b)]
     vehicle_text = getattr(getattr(scenario.system, "vehicle", None), "source_text", "") or ""
     result = ContinuationResult(
         scenario_name=scenario.name, scenario_text=scenario.text, vehicle_text=vehicle_text,
