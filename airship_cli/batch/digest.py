@@ -1,7 +1,9 @@
 """What a batch keeps of each task's result: special points, designed points and the turn envelope.
 
 The turn envelope of a trim branch is the largest |turn rate| and the smallest |turn radius| among
-its stable feasible trims (and, for comparison, among its feasible trims whatever their stability).
+its stable feasible trims (and, for comparison, among its feasible trims whatever their stability):
+the closure of those sets (``maneuver.intervals.closure``), so that the located boundary points (the
+Hopf point, a saturation with its limit exactly active) count whatever the sign of rounding at them.
 A β sweep of the level turn gives the turn-performance envelope against β.
 """
 
@@ -13,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from airship_cli.maneuver import ContinuationResult, TrimBranch, designed_points, stable_feasible
+from airship_cli.maneuver.intervals import closure
 
 ENVELOPE = (  # (field, quantity, pick, mask)
     ("max_turn_rate", "turn_rate", "max", "stable feasible"),
@@ -111,7 +114,7 @@ def envelope(branches: list[TrimBranch]) -> dict[str, Extreme]:
     """The turn envelope over every branch of a result."""
     out = {field: Extreme() for field, *_ in ENVELOPE}
     for branch in branches:
-        masks = {"stable feasible": stable_feasible(branch), "feasible": np.asarray(branch.feasible, bool)}
+        masks = {"stable feasible": closure(branch, "stable and feasible"), "feasible": closure(branch, "feasible")}
         for field, quantity, pick, which in ENVELOPE:
             out[field] = _better(out[field], _extreme(branch, masks[which], quantity, pick), pick)
     return out

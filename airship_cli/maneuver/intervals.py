@@ -76,6 +76,28 @@ def located_intervals(branch: TrimBranch, what: str) -> list[LocatedInterval]:
     return out
 
 
+def closure(branch: TrimBranch, what: str) -> np.ndarray:
+    """(N,) the rows in the closure of the set where ``what`` holds: its rows and the located points that
+    end one of its runs (next to a row where it holds). A located Hopf row has Re λ = ±1e-17 and a SAT row
+    its limit exactly active: whether the row itself counts is the sign of rounding, but it is the edge
+    of the set, so it belongs to it (an envelope's best turn may be reached there, as the intervals' ends
+    are). A point ending stability must be feasible itself, one ending feasibility stable, for "stable and
+    feasible" (it ends only its own property)."""
+    mask, _ = _mask_and_kinds(branch, what)
+    stable, feasible = np.asarray(branch.stable, bool), np.asarray(branch.feasible, bool)
+    ends = {"stable": (stability_kinds(), frozenset()), "feasible": (frozenset(), feasibility_kinds()),
+            "stable and feasible": (stability_kinds(), feasibility_kinds())}[what]
+    out = mask.copy()
+    for sp in branch.special_points:
+        row = sp.index + 1   # a special point's row (index: the last sampled row before it)
+        if sp.kind not in ends[0] | ends[1] or not 0 <= row < len(mask):
+            continue
+        other_holds = (what != "stable and feasible" or (feasible[row] if sp.kind in ends[0] else stable[row]))
+        beside = (row > 0 and mask[row - 1]) or (row + 1 < len(mask) and mask[row + 1])
+        out[row] |= bool(beside and other_holds)
+    return out
+
+
 def _values(branch: TrimBranch, name: str) -> np.ndarray | None:
     for names, data in ((branch.state_names, branch.states), (branch.control_names, branch.controls),
                         (branch.output_names, branch.outputs)):
