@@ -35,7 +35,7 @@ CONTINUATIONS := straight_level level_turn ascend_min_time ascend_helical ascend
 EXAMPLES := lorenz lorenz_trivial brusselator
 SIMULATIONS := level_to_turn ascend descend
 CYCLES := straight_level level_turn lorenz hopf_normal_form
-ENVELOPES := straight_level_density level_turn_beta ascend_min_time_gamma
+ENVELOPES := straight_level_density level_turn_beta level_turn_beta_rudder ascend_min_time_gamma
 
 ## The main job: the paper's study end to end (continuation of every maneuver, open-loop flights of
 ## the designed maneuvers, figures) into $(OUT)/. A flight that departs is reported (exit 1) and the
