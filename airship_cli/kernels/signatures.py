@@ -19,13 +19,13 @@ import numpy as np
 
 KERNEL_SOURCES = (
     "model/equations.py", "model/trim_equations.py", "model/atmosphere.py", "model/names.py",
-    "model/params.py", "simulation/rhs.py", "simulation/controls.py", "simulation/stepping.py",
+    "model/params.py", "simulation/controls.py", "simulation/flight_kernels.py",
     "kernels/marks.py", "kernels/signatures.py", "kernels/build.py",
 )
 
 # the modules that mark the entry points (imported by the build)
 MODULES = ("airship_cli.model.equations", "airship_cli.model.trim_equations", "airship_cli.model.atmosphere",
-           "airship_cli.simulation.controls", "airship_cli.simulation.rhs", "airship_cli.simulation.stepping")
+           "airship_cli.simulation.controls", "airship_cli.simulation.flight_kernels")
 
 F8, C16, I8, B1 = "f8", "c16", "i8", "b1"
 F8_1, F8_2, F8_3, I8_1, I8_2 = "f8[:]", "f8[:, :]", "f8[:, :, :]", "i8[:]", "i8[:, :]"
@@ -80,8 +80,8 @@ EXPORTS: dict[str, tuple[Variant, ...]] = {
     "airship_cli.model.atmosphere:_density_point": _one(F8, F8),
     "airship_cli.model.atmosphere:_isa_points": _one("void", F8_1, F8_2),
     "airship_cli.simulation.controls:law_controls": _one(NEW_F8_1, F8_1, F8, F8, F8),
-    "airship_cli.simulation.rhs:phase_rates": _one(NEW_F8_1, F8, F8_1, F8_1, F8_1, F8_1),
-    "airship_cli.simulation.stepping:_bounds_step": _one(B1, F8_1, I8_1, *(F8_1,) * 5),
+    "airship_cli.simulation.flight_kernels:phase_rates": _one(NEW_F8_1, F8, F8_1, F8_1, F8_1, F8_1),
+    "airship_cli.simulation.flight_kernels:bounds_step": _one(B1, F8_1, I8_1, *(F8_1,) * 5),
 }
 
 

@@ -15,27 +15,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from airship_cli.kernels.loader import exact, kernel
-from airship_cli.model import atmosphere, names, state_derivative_12
+from airship_cli.kernels.loader import exact
+from airship_cli.model import atmosphere, state_derivative_12
 from airship_cli.model import equations as eq
 from airship_cli.model.atmosphere import isa_density
 from airship_cli.model.names import AILERON, ELEVATOR, RUDDER, THROTTLE, TILT, Z_E
-from airship_cli.simulation import controls
-from airship_cli.simulation.controls import law_controls
+from airship_cli.simulation.flight_kernels import phase_rates  # noqa: F401 (rhs.phase_rates: the kernel's name)
 
 _density = atmosphere.compiled()[0]
 _derivative_12 = eq.derivative_12
-
-
-@kernel(keyed_on=(eq, atmosphere, names, controls))
-def phase_rates(t, y, pv, law, wind):
-    """ẏ (12,) of the 12-state model at (t, y) under the packed control law, in still air plus the
-    steady earth-axis ``wind`` (3,)."""
-    h = -y[Z_E]
-    rho = _density(h)
-    u = law_controls(law, t, h, rho)
-    return _derivative_12(pv, y, u[THROTTLE], u[ELEVATOR], u[AILERON], u[RUDDER], u[TILT], rho, False,
-                          0.0, 0.0, 0.0, wind[0], wind[1], wind[2])
 
 
 

@@ -24,7 +24,7 @@ import numpy as np
 from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
 from scipy.optimize import brentq
 
-from airship_cli.kernels.loader import kernel
+from airship_cli.simulation.flight_kernels import bounds_step as _bounds_step
 
 METHODS = {"RK23": RK23, "RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
 EPS = np.finfo(float).eps
@@ -61,21 +61,6 @@ class Solution:
     nfev: int
     status: int
     message: str
-
-
-@kernel
-def _bounds_step(y, index, sign, offset, direction, g, g_new):
-    """g_new = the bounds at y; True when one crossed in its direction since g (solve_ivp's test)."""
-    crossed = False
-    for k in range(index.size):
-        value = y[index[k]] * sign[k] - offset[k]
-        g_new[k] = value
-        up = g[k] <= 0.0 and value >= 0.0
-        down = g[k] >= 0.0 and value <= 0.0
-        d = direction[k]
-        if (up and d > 0.0) or (down and d < 0.0) or ((up or down) and d == 0.0):
-            crossed = True
-    return crossed
 
 
 def _active(g, g_new, direction) -> np.ndarray:

@@ -194,12 +194,13 @@ def test_control_law_and_phase_rates_aot_equal_jit_bit_for_bit():
             _assert_same("airship_cli.simulation.controls:law_controls",
                          EXPORTS["airship_cli.simulation.controls:law_controls"][0], (law, t, h, rho))
         y = np.concatenate([_columns(1)[:8, 0], [0.3, 10.0, -5.0, -6e3]])
-        _assert_same("airship_cli.simulation.rhs:phase_rates", EXPORTS["airship_cli.simulation.rhs:phase_rates"][0],
+        rates = "airship_cli.simulation.flight_kernels:phase_rates"
+        _assert_same(rates, EXPORTS[rates][0],
                      (12.5, y.copy(), pv, law, wind))
 
 
 def test_bounds_step_aot_equals_jit_bit_for_bit():
-    entry = "airship_cli.simulation.stepping:_bounds_step"
+    entry = "airship_cli.simulation.flight_kernels:bounds_step"
     for _ in range(20):
         n = 6
         y = RNG.uniform(-1, 1, 12)

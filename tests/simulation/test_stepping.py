@@ -136,7 +136,7 @@ def test_a_flight_piece_through_the_step_loop_is_solve_ivps_to_the_bit(vehicle, 
 
 def test_the_compiled_kernels_cache_is_keyed_on_the_equations_file_too():
     """numba stamps a cache with the function's own file only; the kernels compile in the equations."""
-    stamp = loader.jit_twin("airship_cli.simulation.rhs:phase_rates")._cache._cache_file._source_stamp
+    stamp = loader.jit_twin("airship_cli.simulation.flight_kernels:phase_rates")._cache._cache_file._source_stamp
     st = os.stat(equations.__file__)
     assert (st.st_mtime, st.st_size) in stamp[1:]
     st = os.stat(controls.__file__)
