@@ -44,7 +44,8 @@ def phase_table(run) -> Table:
 
     table = Table(title=f"phases — {run.name}", title_justify="left")
     for column in ("phase", "kind", "duration [s]", "Δh [m]", "h end [m]", "ρ end [kg/m^3]",
-                   "mean V [m/s]", "R fit [m]", "R trim [m]", "lateral [km]", "departure max/end", "status"):
+                   "mean V [m/s]", "R fit [m]", "R trim [m]", "along [km]", "cross max [km]", "departure max/end",
+                   "status"):
         table.add_column(column, justify="left" if column in ("phase", "kind", "status") else "right")
     for p in run.phases:
         m = p.metrics
@@ -53,7 +54,8 @@ def phase_table(run) -> Table:
                       fmt(m.get("altitude_change", math.nan)), fmt(m.get("altitude_end", math.nan)),
                       fmt(m.get("density_end", math.nan)), fmt(m.get("mean_airspeed", math.nan)),
                       fmt(m.get("radius_measured", math.nan)), fmt(m.get("radius_trim", math.nan)),
-                      _km(m.get("lateral_excursion", math.nan)), _departure(m),
+                      _km(m.get("along_track_distance", math.nan)), _km(m.get("lateral_excursion", math.nan)),
+                      _departure(m),
                       styled(style, p.status))
     return table
 
@@ -75,8 +77,9 @@ def summary_lines(run) -> list:
     lines.append(styled(style, run.status, f": {run.message}"))
     lines.append(f"flight: {fmt(m.get('duration', math.nan))} s, altitude {fmt(m.get('altitude_start', math.nan))} "
                  f"→ {fmt(m.get('altitude_end', math.nan))} m, final density {fmt(m.get('density_end', math.nan))} "
-                 f"kg/m^3, lateral excursion {_km(m.get('lateral_excursion', math.nan))} km from the start "
-                 f"({_km(m.get('distance_end', math.nan))} km at the end)")
+                 f"kg/m^3, {_km(m.get('along_track_distance', math.nan))} km along the initial flight direction "
+                 f"at the end, lateral excursion (cross-track) {_km(m.get('lateral_excursion', math.nan))} km, "
+                 f"{_km(m.get('distance_end', math.nan))} km from the start at the end")
     return lines
 
 

@@ -29,6 +29,7 @@ METRIC_UNITS = {
     "duration": "s", "altitude_start": "m", "altitude_end": "m", "altitude_change": "m", "density_end": "kg/m^3",
     "mean_airspeed": "m/s", "lateral_excursion": "m", "radius_measured": "m", "radius_trim": "m",
     "radius_path": "m", "departure_max": "1", "departure_end": "1", "distance_end": "m",
+    "along_track_distance": "m", "horizontal_excursion": "m",
 }
 
 

@@ -21,6 +21,7 @@ from airship_cli.model.outputs import outputs
 from airship_cli.simulation.controls import saturation_fraction
 from airship_cli.simulation.disturbances import gust_samples
 from airship_cli.simulation.law_samples import law_samples
+from airship_cli.simulation.summary import track_metrics
 
 EXTRA_OUTPUTS = (("ground_speed", "m/s"), ("climb_rate", "m/s"), ("gust_u", "m/s"), ("gust_v", "m/s"),
                  ("gust_w", "m/s"))
@@ -77,10 +78,11 @@ def sampled_columns(run, raw, law, vehicle, disturbances, airspeed0: float) -> C
 
 
 def run_metrics(states: np.ndarray, y0: np.ndarray, y_end: np.ndarray, t_end: float) -> dict[str, float]:
-    """Whole-flight numbers: duration, final altitude and density, lateral excursion from the start."""
+    """Whole-flight numbers: duration, final altitude and density, excursions from the start (lateral:
+    cross-track; along-track; horizontal, see :func:`~airship_cli.simulation.summary.track_metrics`)."""
     every = np.vstack([y0[None, :], states.reshape(-1, 12), y_end[None, :]])
     horizontal = np.hypot(every[:, 9] - y0[9], every[:, 10] - y0[10])
     return {"duration": float(t_end), "altitude_start": float(-y0[11]), "altitude_end": float(-y_end[11]),
-            "density_end": float(isa_density(-y_end[11])), "lateral_excursion": float(np.max(horizontal)),
+            "density_end": float(isa_density(-y_end[11])), **track_metrics(every, y0),
             "distance_end": float(horizontal[-1]),
             "mean_airspeed": float(np.mean(every[:, 0])) if every.size else math.nan}

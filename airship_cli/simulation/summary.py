@@ -6,6 +6,12 @@ scaled deviation is 1 at the threshold. A phase *departs* from its trim when the
 the last ``END_WINDOW`` of the judged part (a hold: the whole phase; a switch: after settling) exceeds
 1: a transient that dies out (a gust on a stable trim) is reported as its maximum but is not a departure.
 
+Excursions (:func:`track_metrics`): along and across the line through the start in the initial flight
+direction (the horizontal direction of the air-relative velocity at the start, ψ0 when the airship
+hovers): ``lateral_excursion`` is the largest cross-track distance from that line, ``along_track_distance``
+the distance along it at the end (signed), ``horizontal_excursion`` the largest horizontal distance
+from the start (a straight flight's along-track distance, a helix's diameter).
+
 Turn radius: an algebraic (Kåsa) circle fit to the ground track over the *settled* part of the phase
 (after ``settle_s``, by default its second half), reported when the heading turns by at least 90°
 there; it is compared with V/ψ̇ of the phase's trim (or of the schedule's branch at the end value).
@@ -19,6 +25,7 @@ import numpy as np
 
 from airship_cli.model import STATE_NAMES
 from airship_cli.model.atmosphere import isa_density
+from airship_cli.model.equations import kinematics
 from airship_cli.results.records import METRIC_UNITS as METRIC_UNITS  # the metrics' units (re-export)
 from airship_cli.units import DEG
 
@@ -29,6 +36,7 @@ DEPARTED = 1.0                # scaled deviation above which a phase has left it
 DEPARTURE_V_FRACTION = 0.05   # ΔV threshold as a fraction of the trim airspeed
 DEPARTURE_ANGLE = math.radians(5.0)   # rad: Δα, Δβ, Δφ, Δθ threshold
 DEPARTURE_RATE = math.radians(1.0)    # rad/s: Δp, Δq, Δr threshold
+ORBIT_CHUNK = 2048            # samples compared with a cycle's orbit at a time
 END_WINDOW = 0.1              # the fraction of the judged part, at its end, that decides a departure
 
 
@@ -68,52 +76,85 @@ def departure_scales(trim_states: np.ndarray) -> np.ndarray:
     return np.array([scales.get(name, DEPARTURE_ANGLE) for name in STATE_NAMES[:8]])
 
 
-def scaled_deviation(states: np.ndarray, trim_states: np.ndarray) -> np.ndarray:
-    """(N, 8) |x − x_trim| / threshold of the 8 dynamic states (see ``departure_scales``)."""
+def scaled_deviation(states: np.ndarray, trim_states: np.ndarray, orbit: np.ndarray | None = None) -> np.ndarray:
+    """(N, 8) |x − x_trim| / threshold of the 8 dynamic states (see ``departure_scales``); with an ``orbit``
+    (K, 8: a stored cycle's states over its period) |x − x_orbit| to each sample's nearest orbit point (in the
+    scaled Euclidean norm), the scaled distance from the orbit."""
     trim = np.asarray(trim_states, float)[:8]
-    return np.abs(np.asarray(states)[:, :8] - trim[None, :]) / departure_scales(trim)[None, :]
+    scales = departure_scales(trim)
+    x = np.asarray(states, float)[:, :8]
+    if orbit is None:
+        return np.abs(x - trim[None, :]) / scales[None, :]
+    ring = np.asarray(orbit, float)[:, :8] / scales[None, :]
+    out = np.empty_like(x)
+    for lo in range(0, x.shape[0], ORBIT_CHUNK):       # (chunk, K, 8) at a time: bounded memory
+        diff = np.abs(x[lo:lo + ORBIT_CHUNK, None, :] / scales[None, None, :] - ring[None, :, :])
+        nearest = np.argmin(np.sum(diff * diff, axis=2), axis=1)
+        out[lo:lo + ORBIT_CHUNK] = diff[np.arange(diff.shape[0]), nearest]
+    return out
 
 
-def departure(states: np.ndarray, trim_states: np.ndarray) -> tuple[float, str]:
-    """The largest scaled deviation from the trim over the samples and the state where it is."""
+def departure(states: np.ndarray, trim_states: np.ndarray, orbit: np.ndarray | None = None) -> tuple[float, str]:
+    """The largest scaled deviation from the trim (or distance from the ``orbit``) over the samples and the
+    state where it is."""
     if states.size == 0:
         return math.nan, ""
-    dev = np.max(scaled_deviation(states, trim_states), axis=0)
+    dev = np.max(scaled_deviation(states, trim_states, orbit), axis=0)
     i = int(np.argmax(dev))
     return float(dev[i]), STATE_NAMES[i]
 
 
-def departure_verdict(t: np.ndarray, states: np.ndarray, trim_states: np.ndarray) -> tuple[float, float, str]:
-    """(max scaled deviation, scaled deviation over the end window, state of the max) of a judged part."""
-    peak, state = departure(states, trim_states)
+def departure_verdict(t: np.ndarray, states: np.ndarray, trim_states: np.ndarray,
+                      orbit: np.ndarray | None = None) -> tuple[float, float, str]:
+    """(max scaled deviation, scaled deviation over the end window, state of the max) of a judged part
+    (from the trim, or with an ``orbit`` from that cycle)."""
+    peak, state = departure(states, trim_states, orbit)
     if not state:
         return math.nan, math.nan, ""
     end = t >= t[-1] - END_WINDOW * (t[-1] - t[0])
-    tail, _ = departure(states[end], trim_states)
+    tail, _ = departure(states[end], trim_states, orbit)
     return peak, tail, state
 
 
-def departure_note(peak: float, tail: float, state: str, settled: bool) -> str:
-    """One wording everywhere: 'departs from the trim', 'returns to the trim' or 'stays at the trim'."""
+def departure_note(peak: float, tail: float, state: str, settled: bool, on_cycle: bool = False) -> str:
+    """One wording everywhere: 'departs from the trim', 'returns to the trim' or 'stays at the trim' (a
+    flight started on a stored cycle: 'departs from the cycle', 'returns to the cycle', 'stays on the cycle',
+    measured as the scaled distance from that orbit)."""
     where = " after settling" if settled else ""
+    target, at = ("the cycle", "on") if on_cycle else ("the trim", "at")
     if tail > DEPARTED:
-        verdict = "departs from the trim"
+        verdict = f"departs from {target}"
     elif peak > DEPARTED:
-        verdict = "returns to the trim"
+        verdict = f"returns to {target}"
     else:
-        verdict = "stays at the trim"
-    return (f"{verdict}{where} (scaled deviation: max {peak:.3g} in {state}, {tail:.3g} at the end; "
+        verdict = f"stays {at} {target}"
+    measure = "scaled distance from the orbit" if on_cycle else "scaled deviation"
+    return (f"{verdict}{where} ({measure}: max {peak:.3g} in {state}, {tail:.3g} at the end; "
             "departed above 1 = 5 % of V, 5° in α, β, φ, θ, 1°/s in p, q, r)")
+
+
+def track_metrics(every: np.ndarray, start: np.ndarray) -> dict[str, float]:
+    """Excursions of the samples ``every`` (N, 12) from the 12-state ``start``: the largest cross-track
+    distance from the line through the start in the initial flight direction (``lateral_excursion``), the
+    along-track distance at the end (``along_track_distance``) and the largest horizontal distance from
+    the start (``horizontal_excursion``), all in m."""
+    s = np.asarray(start, float)
+    _, north, east, _ = kinematics(s[0], s[1], s[2], s[4], s[5], s[6], s[7], s[8])
+    track = math.atan2(float(east), float(north)) if math.hypot(float(north), float(east)) > 1e-9 else float(s[8])
+    dx, dy = every[:, 9] - s[9], every[:, 10] - s[10]
+    along = dx * math.cos(track) + dy * math.sin(track)
+    cross = -dx * math.sin(track) + dy * math.cos(track)
+    return {"lateral_excursion": float(np.max(np.abs(cross))), "along_track_distance": float(along[-1]),
+            "horizontal_excursion": float(np.max(np.hypot(dx, dy)))}
 
 
 def phase_metrics(t, states, y_start, y_end, t_start, t_end, settle_s, kind: str, trim=None,
                   schedule=None) -> tuple[dict[str, float], list[str]]:
     """Metrics (SI, see METRIC_UNITS) and notes of one phase."""
     every = np.vstack([y_start[None, :], states, y_end[None, :]])
-    horizontal = np.hypot(every[:, 9] - y_start[9], every[:, 10] - y_start[10])
     m = {"duration": t_end - t_start, "altitude_start": -y_start[11], "altitude_end": -y_end[11],
          "altitude_change": y_start[11] - y_end[11], "density_end": isa_density(-y_end[11]),
-         "mean_airspeed": float(np.mean(every[:, 0])), "lateral_excursion": float(np.max(horizontal))}
+         "mean_airspeed": float(np.mean(every[:, 0])), **track_metrics(every, y_start)}
     m["radius_measured"], m["radius_path"] = measured_radius(t, states, t_start, t_end, settle_s)
     notes: list[str] = []
     m["radius_trim"] = math.nan
@@ -124,9 +165,11 @@ def phase_metrics(t, states, y_start, y_end, t_start, t_end, settle_s, kind: str
         settled = settled_mask(t, t_start, t_end, settle_s)
         judged = np.ones_like(settled) if kind == "hold" or not settled.any() else settled
         if judged.any():
+            orbit = getattr(trim, "orbit", None)
             m["departure_max"], m["departure_end"], state = departure_verdict(t[judged], states[judged],
-                                                                              trim.states)
-            notes.append(departure_note(m["departure_max"], m["departure_end"], state, not judged.all()))
+                                                                              trim.states, orbit)
+            notes.append(departure_note(m["departure_max"], m["departure_end"], state, not judged.all(),
+                                        on_cycle=orbit is not None))
     elif schedule is not None and schedule.turn_radius is not None:
         end = {"density": m["density_end"], "altitude": m["altitude_end"]}.get(schedule.against)
         radius = np.abs(np.asarray(schedule.turn_radius, float))

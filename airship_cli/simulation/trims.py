@@ -26,6 +26,7 @@ from airship_cli.simulation.scenario_cache import cached_scenario
 from airship_cli.simulation.spec import BranchSource, Pick, ScheduleRef, TrimRef, Where
 
 _CACHE: dict[tuple, object] = {}
+ORBIT_SAMPLES = 256   # phases of a stored cycle a flight from it is measured against (0.4 % of a period apart)
 
 
 @dataclass(frozen=True)
@@ -42,6 +43,9 @@ class Trim:
     feasible: bool
     outputs: np.ndarray
     output_names: tuple[str, ...]
+    # a start on a stored limit cycle: the 8 states at ORBIT_SAMPLES phases of that cycle (K, 8), so that a
+    # flight from it is judged by its distance from the orbit, not from its start point
+    orbit: np.ndarray | None = None
 
     @property
     def n_unstable(self) -> int:
@@ -150,7 +154,9 @@ def _cycle_start(ref: TrimRef) -> tuple[Trim, list[str]]:
     pick = ref.cycle
     record = read_result(ref.source.path).cycles[pick.name]
     b, i = record.branch, pick.index
-    x = Mesh(np.asarray(b.meshes[i], float), b.ncol).evaluate(np.asarray(b.profiles[i], float), [pick.phase])[0]
+    mesh, profile = Mesh(np.asarray(b.meshes[i], float), b.ncol), np.asarray(b.profiles[i], float)
+    x = mesh.evaluate(profile, [pick.phase])[0]
+    orbit = mesh.evaluate(profile, np.linspace(0.0, 1.0, ORBIT_SAMPLES, endpoint=False))
     controls = np.asarray(record.controls[i], float)
     layout = build_problem(scenario).layout
     density = float(layout.density_of(float(b.parameter[i])))
@@ -160,7 +166,7 @@ def _cycle_start(ref: TrimRef) -> tuple[Trim, list[str]]:
     trim = Trim(label=label, states=x, controls=controls, density=density, vehicle=layout.vehicle,
                 eigenvalues=exponents, feasible=bool(b.feasible[i]),
                 outputs=np.asarray(model.outputs(x, controls, density, layout.vehicle), float),
-                output_names=tuple(model.OUTPUT_NAMES))
+                output_names=tuple(model.OUTPUT_NAMES), orbit=orbit)
     warnings = [] if b.stable[i] else [f"{label} is an unstable cycle ({int(b.n_unstable[i])} multiplier(s) "
                                        "outside the unit circle)"]
     if not trim.feasible:
