@@ -5,9 +5,10 @@ end, its pieces, and each piece against a baseline measured in the same run.
    an installed package has them; best of a few; wall and CPU), as a ratio to the floor of a fresh
    `python -c "import numpy"` and against the issue's target (1.5 s).
 2. Its pieces, in one fresh process that does what the command does (CPU s; share of the whole): the
-   interpreter, the imports (CLI, simulation, HDF5), loading the scenario, the trims and schedules (their
-   continuations), the flight's step loop, the output columns, the rest of the flight (summaries, notes),
-   the HDF5 file.
+   interpreter, the imports (``scipy.integrate`` with the scipy.optimize, sparse, special, fft, spatial
+   it loads, apart; scipy.linalg is the continuation's), loading the scenario, the trims and schedules
+   (their continuations), the flight's step loop, the output columns, the rest of the flight
+   (summaries, notes), the HDF5 file.
 3. Baselines, in this process, on the same flight (CPU s, best of a few; the machine is shared); each must
    give the same numbers to the bit (checked):
    - the whole flight (trims and schedules cached): the previous path, ``scipy.integrate.solve_ivp`` with
@@ -24,6 +25,7 @@ end, its pieces, and each piece against a baseline measured in the same run.
 
 from __future__ import annotations
 
+import importlib
 import json
 import os
 import resource
@@ -40,8 +42,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIO = ROOT / "scenarios" / "ascend.yaml"
 TARGET_S = 1.5
-PIECES = ("interpreter + numpy", "imports (CLI, simulation, HDF5)", "load the scenario", "trims and schedules",
-          "flight step loop", "output columns", "rest of the flight", "HDF5 file")
+PIECES = ("interpreter + numpy", "imports: scipy.integrate and its own", "imports: CLI, simulation, HDF5",
+          "load the scenario", "trims and schedules", "flight step loop", "output columns", "rest of the flight",
+          "HDF5 file")
 
 
 # --- 1. end to end -------------------------------------------------------------------------------
@@ -77,16 +80,22 @@ def _pieces_child(out: str) -> None:
     """Do what the command does, timing each piece (CPU s); print them as JSON."""
     seconds = {PIECES[0]: time.process_time()}          # this process so far: python, numpy, this file
     started = time.process_time()
-    import airship_cli.cli.commands  # noqa: F401  (the CLI the command loads)
+    importlib.import_module("airship_cli.cli.commands")     # the CLI the command loads, in its order
+    importlib.import_module("scipy.linalg")                 # the continuation's, loaded anyway
+    imports = time.process_time() - started
+    started = time.process_time()
+    importlib.import_module("scipy.integrate")              # the flight's: scipy.optimize, sparse, special ...
+    seconds[PIECES[1]] = time.process_time() - started
+    started = time.process_time()
     from airship_cli.results.hdf5_sim import write_simulation
     from airship_cli.simulation import load_simulation, run_simulation
     from airship_cli.simulation import run as flight_run
 
-    seconds[PIECES[1]] = time.process_time() - started
+    seconds[PIECES[2]] = imports + time.process_time() - started
     started = time.process_time()
     sim = load_simulation(SCENARIO)
-    seconds[PIECES[2]] = time.process_time() - started
-    spent = dict.fromkeys(PIECES[3:6], 0.0)
+    seconds[PIECES[3]] = time.process_time() - started
+    spent = dict.fromkeys(PIECES[4:7], 0.0)
 
     def timed(piece, function):
         def wrapper(*args, **kwargs):
@@ -98,16 +107,16 @@ def _pieces_child(out: str) -> None:
         return wrapper
 
     started = time.process_time()
-    with mock.patch.object(flight_run, "resolve_trim", timed(PIECES[3], flight_run.resolve_trim)), \
-            mock.patch.object(flight_run, "resolve_schedule", timed(PIECES[3], flight_run.resolve_schedule)), \
-            mock.patch.object(flight_run, "integrate_phase", timed(PIECES[4], flight_run.integrate_phase)), \
-            mock.patch.object(flight_run, "sampled_columns", timed(PIECES[5], flight_run.sampled_columns)):
+    with mock.patch.object(flight_run, "resolve_trim", timed(PIECES[4], flight_run.resolve_trim)), \
+            mock.patch.object(flight_run, "resolve_schedule", timed(PIECES[4], flight_run.resolve_schedule)), \
+            mock.patch.object(flight_run, "integrate_phase", timed(PIECES[5], flight_run.integrate_phase)), \
+            mock.patch.object(flight_run, "sampled_columns", timed(PIECES[6], flight_run.sampled_columns)):
         result = run_simulation(sim)
     seconds.update(spent)
-    seconds[PIECES[6]] = time.process_time() - started - sum(spent.values())
+    seconds[PIECES[7]] = time.process_time() - started - sum(spent.values())
     started = time.process_time()
     write_simulation(result, out, overwrite=True)
-    seconds[PIECES[7]] = time.process_time() - started
+    seconds[PIECES[8]] = time.process_time() - started
     print(json.dumps(seconds))
 
 
@@ -248,8 +257,11 @@ def _flight_baselines(sim):
 
 def main() -> None:
     from airship_cli.continuation.threads import one_blas_thread
+    from airship_cli.kernels.loader import selection
     from airship_cli.simulation import load_simulation, run_simulation
 
+    chosen = selection()
+    print(f"kernels: {chosen.path} ({chosen.reason})")
     airship = str(Path(sys.executable).with_name("airship"))
     with tempfile.TemporaryDirectory() as tmp:
         out = str(Path(tmp) / "ascend.h5")
@@ -262,7 +274,7 @@ def main() -> None:
     total = sum(pieces.values())
     print(f"its pieces (one fresh process doing the same, CPU s; {total:.3f} s in all):")
     for name in PIECES:
-        print(f"  {name:34s} {pieces[name]:7.3f}   {100 * pieces[name] / total:5.1f} %")
+        print(f"  {name:38s} {pieces[name]:7.3f}   {100 * pieces[name] / total:5.1f} %")
 
     sim = load_simulation(SCENARIO)
     started = time.perf_counter()
