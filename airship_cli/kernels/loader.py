@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from airship_cli.errors import InputError
 from airship_cli.kernels import marks
 from airship_cli.kernels.keys import source_key
 from airship_cli.kernels.signatures import EXPORTS, MODULES, symbol
@@ -59,7 +60,8 @@ def select(requested: str, key: str, directory: Path = HERE, package: str = __pa
     """The kernel path for the mode ``requested`` and the sources' ``key`` (the built modules in
     ``directory``, importable as ``package.<name>``)."""
     if requested not in MODES:
-        raise ValueError(f"{MODE_VARIABLE}={requested!r}: expected one of {', '.join(MODES)}")
+        raise InputError(f"{requested!r}: expected one of {', '.join(MODES)}", source="environment",
+                         key=MODE_VARIABLE)
     if requested == "jit":
         return Selection(JIT, f"{MODE_VARIABLE}=jit", key)
     name = module_name(key)
@@ -77,7 +79,7 @@ def select(requested: str, key: str, directory: Path = HERE, package: str = __pa
 
 def _refuse(requested: str, why: str, key: str) -> Selection:
     if requested == "aot":
-        raise ImportError(f"{MODE_VARIABLE}=aot but {why}")
+        raise InputError(f"aot, but {why}", source="environment", key=MODE_VARIABLE)
     return Selection(JIT, why, key)
 
 

@@ -11,6 +11,7 @@ import sys
 
 import pytest
 
+from airship_cli.errors import InputError
 from airship_cli.kernels import keys, loader
 from airship_cli.kernels.signatures import EXPORTS, KERNEL_SOURCES, MODULES
 
@@ -37,7 +38,7 @@ def test_a_module_that_does_not_load_means_jit(tmp_path):
 
 
 def test_requesting_aot_without_a_matching_module_is_an_error_naming_why(tmp_path):
-    with pytest.raises(ImportError, match="AIRSHIP_KERNELS=aot but no compiled module"):
+    with pytest.raises(InputError, match="key 'AIRSHIP_KERNELS': aot, but no compiled module"):
         loader.select("aot", "3" * 16, tmp_path)
 
 
@@ -46,7 +47,7 @@ def test_requesting_jit_never_looks_for_the_module():
 
 
 def test_an_unknown_mode_is_refused():
-    with pytest.raises(ValueError, match="expected one of auto, jit, aot"):
+    with pytest.raises(InputError, match="expected one of auto, jit, aot"):
         loader.select("fast", "5" * 16)
 
 
@@ -105,3 +106,11 @@ def test_a_module_still_being_built_is_never_a_candidate(tmp_path):
     (tmp_path / f"_aot_{key}{SUFFIX}.partial").write_bytes(b"half")
     assert loader.built_modules(tmp_path) == []
     assert "no compiled module" in loader.select("auto", key, tmp_path).reason
+
+
+def test_a_bad_kernel_mode_is_invalid_input_exit_2_naming_the_variable():
+    out = subprocess.run([sys.executable, "-m", "airship_cli", "info"], capture_output=True, text=True, timeout=300,
+                         env={**os.environ, loader.MODE_VARIABLE: "fast"}, check=False)
+    assert out.returncode == 2
+    assert "AIRSHIP_KERNELS" in out.stderr and "expected one of auto, jit, aot" in out.stderr
+    assert "Traceback" not in out.stderr and "internal error" not in out.stderr
