@@ -101,6 +101,17 @@ def display_text(value: float, si_unit: str, digits: int = 6) -> str:
     return f"{value / unit.to_si:.{digits}g}{label}"
 
 
+@dataclass(frozen=True)
+class DisplayText:
+    """:func:`display_text` of one SI unit as a callable (picklable, unlike a lambda): how a continuation
+    engine's messages write a parameter value (``Problem.parameter_text``)."""
+
+    si_unit: str
+
+    def __call__(self, value: float) -> str:
+        return display_text(value, self.si_unit)
+
+
 def dimension_of(si_unit: str) -> str:
     """Dimension of an SI unit label as the model writes it (``"rad/s"`` -> ``"rate"``)."""
     try:

@@ -9,6 +9,7 @@ import numpy as np
 from airship_cli.cli.display import fmt, to_display
 
 _COEFFICIENT_LABELS = {"c": "c", "a": "a", "b": "b", "l2": "l2", "omega": "ω", "omega1": "ω1", "omega2": "ω2"}
+_COEFFICIENT_UNITS = {"omega": " rad/s", "omega1": " rad/s", "omega2": " rad/s"}   # angular frequencies
 
 
 def coefficient_text(name: str, value: float, error: float | None = None) -> str:
@@ -17,14 +18,14 @@ def coefficient_text(name: str, value: float, error: float | None = None) -> str
     the error is at most half of it; "≈ v (error e: sign only)" while the error is below |v|;
     "undetermined" once the error bar [v − e, v + e] contains 0 (in particular whenever the
     recomputations with scaled difference steps disagree in sign)."""
-    label = _COEFFICIENT_LABELS.get(name, name)
+    label, unit = _COEFFICIENT_LABELS.get(name, name), _COEFFICIENT_UNITS.get(name, "")
     if error is None or error == 0.0:
-        return f"{label} = {fmt(value)}"
+        return f"{label} = {fmt(value)}{unit}"
     if error <= 0.5 * abs(value):
-        return f"{label} = {fmt(value)} (error {error:.1g})"
+        return f"{label} = {fmt(value)}{unit} (error {error:.1g}{unit})"
     if error < abs(value):
-        return f"{label} ≈ {value:.1g} (error {error:.1g}: sign only)"
-    return f"{label} undetermined ({value:.1g}, error {error:.1g})"
+        return f"{label} ≈ {value:.1g}{unit} (error {error:.1g}{unit}: sign only)"
+    return f"{label} undetermined ({value:.1g}{unit}, error {error:.1g}{unit})"
 
 
 def coefficient_texts(coefficients: dict[str, float]) -> list[str]:

@@ -287,7 +287,7 @@ def _points(ev: Evaluator, loc: Locator, out: _Builder, prev: PointRecord, X: np
             if lam >= hi or lam <= lo:
                 bound = hi if lam >= hi else lo
                 stop = StopReason.PARAMETER_MAX if bound == hi else StopReason.PARAMETER_MIN
-                message = f"reached {stop.value} = {bound:g}"
+                message = f"reached {stop.value} = {ev.problem.describe_parameter(bound)}"
                 if float(prev.X[-1]) == bound:  # the start is on the bound and the branch leaves
                     break
                 cur = _onto_bound(loc, prev, cur, bound)

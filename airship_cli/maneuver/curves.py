@@ -41,7 +41,7 @@ from airship_cli.results.records_curves import CurvePoint, ManeuverCurve  # the 
 from airship_cli.scenario import GenericSystem, Scenario, scenario_from_text
 from airship_cli.scenario.curves import parse_source
 from airship_cli.scenario.names import airship_names
-from airship_cli.units import si_label, split_key
+from airship_cli.units import DisplayText, si_label, split_key
 
 CURVE_KINDS = ("LP", "H", "SAT")
 
@@ -124,6 +124,7 @@ def two_parameter_problem(mp: ManeuverProblem, second: SecondParameter) -> TwoPa
                                batched=problem.batched, batched_jacobian=jacobian is not None,
                                unknown_names=problem.unknown_names,
                                parameter_names=(problem.parameter_name, second.name),
+                               parameter_texts=(problem.parameter_text, DisplayText(second.unit)),
                                unknown_scales=problem.unknown_scales,
                                parameter_scales=(problem.parameter_scale, max(abs(second.value), 1e-3)))
 

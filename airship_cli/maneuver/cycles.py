@@ -109,7 +109,8 @@ def _airship_problem(mp: ManeuverProblem, controls: np.ndarray) -> CycleProblem:
 
     scales = mp.problem.unknown_scales
     return CycleProblem(field=field, n_states=n, jacobian=jacobian, state_names=tuple(model.STATE_NAMES),
-                        parameter_name=mp.problem.parameter_name, outputs=outputs,
+                        parameter_name=mp.problem.parameter_name, parameter_text=mp.problem.parameter_text,
+                        outputs=outputs,
                         state_scales=None if scales is None else scales[:n])
 
 

@@ -24,6 +24,7 @@ from airship_cli.model.domain import trim_margin
 from airship_cli.model.outputs import outputs as model_outputs
 from airship_cli.scenario import AirshipSystem, GenericSystem, Scenario
 from airship_cli.scenario.callables import ModelFunctionError, failure_text, where_text
+from airship_cli.units import DisplayText, si_label
 
 
 @dataclass(frozen=True)
@@ -393,7 +394,8 @@ def _airship_problem(scenario: Scenario) -> ManeuverProblem:
     else:
         residual, jacobian = _compiled_residual(spec, False), _compiled_jacobian(spec)
     problem = Problem(residual=residual, n_unknowns=len(names), n_states=layout.n_states, jacobian=jacobian,
-                      batched=True, unknown_names=names, parameter_name=scenario.parameter.name)
+                      batched=True, unknown_names=names, parameter_name=scenario.parameter.name,
+                      parameter_text=DisplayText(si_label(scenario.parameter.quantity.dimension)))
     events = tuple(_limit_events_airship(scenario, layout))
     return ManeuverProblem(problem=problem, scenario=scenario, layout=layout, events=events)
 

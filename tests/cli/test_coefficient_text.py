@@ -27,4 +27,4 @@ def test_coefficient_is_printed_as_far_as_its_error_allows(value, error, expecte
 
 def test_error_columns_are_not_printed_as_coefficients_of_their_own():
     texts = coefficient_texts({"l2": 300.0, "l2_error": 200.0, "omega": 0.047})
-    assert texts == ["l2 ≈ 3e+02 (error 2e+02: sign only)", "ω = 0.047"]
+    assert texts == ["l2 ≈ 3e+02 (error 2e+02: sign only)", "ω = 0.047 rad/s"]   # a frequency with its unit

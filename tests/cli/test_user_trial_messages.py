@@ -96,3 +96,57 @@ def test_the_cycles_summary_line_gives_each_lpc_with_its_parameter_in_display_un
     value, period = float(where.split()[0]), float(where.partition("(period ")[2].split()[0])
     assert value == pytest.approx(math.degrees(-0.25), rel=1e-5) and where.split()[1] == "deg"
     assert period == pytest.approx(2 * math.pi, rel=1e-4) and period == pytest.approx(lpc.period, rel=1e-4)
+
+
+def test_the_engine_writes_a_bound_in_the_callers_display_unit_and_plain_without_one():
+    """x = λ from 0 up to 5 deg (0.0872665 rad): the stop message reads '5 deg', not '0.0872665'."""
+    import math
+
+    import numpy as np
+
+    from airship_cli.continuation import ContinuationSettings, Problem, continue_branch
+    from airship_cli.units import DisplayText
+
+    st = ContinuationSettings(parameter_min=-1.0, parameter_max=math.radians(5.0), initial_step=0.01, max_step=0.02)
+    line = {"residual": lambda u, lam: np.array([u[0] - lam]), "n_unknowns": 1, "parameter_name": "elevator"}
+    shown = continue_branch(Problem(**line, parameter_text=DisplayText("rad")), np.zeros(1), 0.0, st)
+    plain = continue_branch(Problem(**line), np.zeros(1), 0.0, st)
+    assert "reached parameter_max = 5 deg" in shown.message
+    assert "reached parameter_max = 0.0872665" in plain.message
+
+
+def test_a_cycle_branch_writes_its_parameter_in_the_display_unit():
+    """The Bautin cycles (beta1 taken as an angle in rad) stop at parameter_max = 0.2 rad = 11.4592 deg."""
+    import math
+
+    import numpy as np
+
+    from airship_cli.continuation.periodic import CycleProblem, CycleSettings, continue_from_hopf
+    from airship_cli.units import DisplayText
+
+    def field(x, beta1):
+        r2 = x[0] ** 2 + x[1] ** 2
+        g = beta1 + r2 - r2 * r2
+        return np.stack([g * x[0] - x[1], x[0] + g * x[1]])
+
+    st = CycleSettings(ntst=20, ncol=4, max_points=60, initial_step=0.02, max_step=0.05, parameter_max=0.2)
+    problem = CycleProblem(field=field, n_states=2, parameter_name="beta1", parameter_text=DisplayText("rad"))
+    branch = continue_from_hopf(problem, np.zeros(2), 0.0, 1.0, settings=st)
+    assert f"reached parameter_max = {math.degrees(0.2):.6g} deg" in branch.message, branch.message
+
+
+def test_a_codimension_two_frequency_is_printed_with_its_unit():
+    from airship_cli.cli.curves_display import coefficient_text
+
+    assert coefficient_text("omega", 0.0523, 1e-6) == "ω = 0.0523 rad/s (error 1e-06 rad/s)"
+    assert coefficient_text("l2", -4.0) == "l2 = -4"
+
+
+def test_an_airship_branch_message_gives_its_elevator_bound_in_degrees():
+    from airship_cli import api
+
+    text = (scenarios_dir() / "level_turn.yaml").read_text()
+    result = api.run_continuation(scenario_from_text(text.replace("max_points: 400", "max_points: 60")))
+    message = result.branches["main"].message
+    bounds = [part for part in message.split("; ") if "reached parameter_" in part]
+    assert bounds and all(part.rstrip().endswith(" deg") for part in bounds), message

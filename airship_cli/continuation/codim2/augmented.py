@@ -40,7 +40,7 @@ class AugmentedSystem:
         return Problem(residual=self.residual, n_unknowns=self.N + 1 + len(self.extra_names),
                        n_states=self.n, jacobian=self.jacobian, batched=False,
                        unknown_names=(*p.unknown_names, p.parameter_names[0], *self.extra_names),
-                       parameter_name=p.parameter_names[1],
+                       parameter_name=p.parameter_names[1], parameter_text=p.parameter_texts[1],
                        unknown_scales=(*scale[:self.N + 1], *self.extra_scales),
                        parameter_scale=float(scale[self.N + 1]))
 

@@ -55,6 +55,7 @@ class TwoParameterProblem:
     parameter_names: tuple[str, str] = ("p1", "p2")
     unknown_scales: tuple[float, ...] | None = None
     parameter_scales: tuple[float, float] = (1.0, 1.0)
+    parameter_texts: tuple[Callable[[float], str] | None, Callable[[float], str] | None] = (None, None)
     value_and_jacobian: ValueAndJacobian2 | None = None
     directional: Directional2 | None = None
 

@@ -136,18 +136,19 @@ def _onto_bound(stepper: _Stepper, prev: CyclePoint, cur: CyclePoint, st: CycleS
     reason = CycleStopReason.PARAMETER_MAX if bound == st.parameter_max else CycleStopReason.PARAMETER_MIN
     located = stepper.locate(prev, cur, lambda p: p.parameter - bound, prev.parameter - bound,
                              cur.parameter - bound)[0]
-    return located, reason, f"reached {reason.value} = {bound:g}"
+    return located, reason, f"reached {reason.value} = {stepper.problem.describe_parameter(bound)}"
 
 
-def _ends_here(name: str, cur: CyclePoint, t_limit: float, size: float, size0: float, size_prev: float):
+def _ends_here(problem: CycleProblem, cur: CyclePoint, t_limit: float, size: float, size0: float,
+               size_prev: float):
     """(stop reason, message) when the branch ends at ``cur``: the period blew up, or the cycles
     collapse onto an equilibrium; (None, "") otherwise."""
+    at = f"{problem.parameter_name} = {problem.describe_parameter(cur.parameter)}"
     if cur.period > t_limit:
-        return CycleStopReason.PERIOD, (f"the period {cur.period:.6g} exceeded {t_limit:.6g} at {name} = "
-                                        f"{cur.parameter:.10g} (homoclinic approach)")
+        return CycleStopReason.PERIOD, (f"the period {cur.period:.6g} exceeded {t_limit:.6g} at {at} "
+                                        "(homoclinic approach)")
     if size < COLLAPSE * size0 and size < size_prev:
-        return CycleStopReason.HOPF, (f"the cycles shrank onto an equilibrium (a Hopf point) near {name} = "
-                                      f"{cur.parameter:.10g}")
+        return CycleStopReason.HOPF, f"the cycles shrank onto an equilibrium (a Hopf point) near {at}"
     return None, ""
 
 
@@ -176,7 +177,7 @@ def run_cycles(problem: CycleProblem, start: CyclePoint, st: CycleSettings,
             if cur is None:
                 stop = CycleStopReason.MIN_STEP
                 message = (f"the corrector failed at the minimum step {st.min_step:g} after "
-                           f"{problem.parameter_name} = {prev.parameter:.10g}")
+                           f"{problem.parameter_name} = {problem.describe_parameter(prev.parameter)}")
                 break
             n_steps, h = n_steps + 1, cur.step
             cur, stop, message = _onto_bound(stepper, prev, cur, st)
@@ -184,7 +185,7 @@ def run_cycles(problem: CycleProblem, start: CyclePoint, st: CycleSettings,
                 if kind == "LPC" and point.size() < COLLAPSE * size0:  # the step went through a Hopf point
                     cur, stop = point, CycleStopReason.HOPF
                     message = (f"the cycles shrank onto an equilibrium (a Hopf point) at "
-                               f"{problem.parameter_name} = {point.parameter:.10g}")
+                               f"{problem.parameter_name} = {problem.describe_parameter(point.parameter)}")
                     break
                 out.add(point, CycleSpecialPoint(kind, len(out), point.parameter, point.period,
                                                  point.floquet.multipliers.copy(), converged))
@@ -193,7 +194,7 @@ def run_cycles(problem: CycleProblem, start: CyclePoint, st: CycleSettings,
                 progress(len(out) - 1, cur.parameter, cur.period)
             size = cur.size()
             if stop is None:
-                stop, message = _ends_here(problem.parameter_name, cur, t_limit, size, size0, size_prev)
+                stop, message = _ends_here(problem, cur, t_limit, size, size0, size_prev)
             prev, size_prev = cur, size
             if cur.iterations <= st.easy_iterations:
                 h = min(h * st.step_growth, st.max_step)

@@ -35,6 +35,11 @@ class CycleProblem:
     parameter_name: str = "lambda"
     state_scales: tuple[float, ...] | None = None
     outputs: Outputs | None = None
+    parameter_text: Callable[[float], str] | None = None   # as Problem.parameter_text: "5 deg"; None: "%.10g"
+
+    def describe_parameter(self, value: float) -> str:
+        """A parameter value as the messages write it."""
+        return self.parameter_text(value) if self.parameter_text is not None else f"{value:.10g}"
 
     def __post_init__(self) -> None:
         if not callable(self.field):

@@ -34,7 +34,8 @@ def _equilibrium(problem: CycleProblem, x: np.ndarray, lam: float) -> np.ndarray
         x -= dx
         if np.max(np.abs(dx) / (1.0 + np.abs(x))) < 1e-13:
             return x
-    raise ConvergenceError(f"no equilibrium near the Hopf point at {problem.parameter_name} = {lam:.10g}")
+    raise ConvergenceError(f"no equilibrium near the Hopf point at {problem.parameter_name} = "
+                           f"{problem.describe_parameter(lam)}")
 
 
 def _critical_real_part(problem: CycleProblem, x: np.ndarray, lam: float, omega: float) -> float:
