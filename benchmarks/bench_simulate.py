@@ -57,8 +57,14 @@ def _children_cpu() -> float:
 
 def _user_env() -> dict[str, str]:
     """The environment of a user's run: Python may write its bytecode (the warm-up run does), as an installed
-    package has it; ``PYTHONDONTWRITEBYTECODE`` would recompile every module edited since its last .pyc."""
-    return {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    package has it (``PYTHONDONTWRITEBYTECODE`` would recompile every module edited since its last .pyc);
+    one BLAS thread unless the caller says otherwise, which the command's entry point (``airship_cli.cli``)
+    sets before numpy loads, and so must the pieces' process, which loads numpy first (with two threads
+    on a busy machine, the vehicle's Gauss-Legendre ``eigvalsh`` took 0.7-1.5 s instead of milliseconds)."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.setdefault(variable, "1")
+    return env
 
 
 def _best_process(argv: list[str], repeats: int) -> tuple[float, float]:
