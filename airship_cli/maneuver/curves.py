@@ -298,6 +298,8 @@ def _unknowns(mp: ManeuverProblem, point: SpecialPointRecord) -> np.ndarray:
 def _curve_event(event: Event, N: int) -> Event:
     """A branch's limit event on a curve, whose unknowns are U = [u, p1, …] and parameter p2 (terminal
     there too when the scenario names it in ``stop_at``)."""
+    if event.unknown is not None:  # u[i] is U[i]: still tested with the others in one array operation
+        return Event(name=event.name, kind=event.kind, value=event.value, stop=event.stop, unknown=event.unknown)
     function = event.function
     return Event(name=event.name, function=lambda U, p2: function(U[:N], U[N]), kind=event.kind,
                  value=event.value, stop=event.stop)

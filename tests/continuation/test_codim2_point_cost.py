@@ -227,3 +227,19 @@ def test_hopf_bordered_solution_solves_both_bordered_systems():
     assert np.allclose(sol.V, x[:n], rtol=0, atol=1e-13) and np.allclose(sol.G, x[n:], rtol=0, atol=1e-13)
     assert np.allclose(sol.W, y[:n], rtol=0, atol=1e-13)
     assert np.array_equal(sol.A2, np.einsum("ij,jk->ik", A, A) + kappa * np.eye(n))
+
+
+def test_curve_bound_events_are_events_on_an_unknown_tested_with_the_others_at_once():
+    """The p1 bounds of a curve are events on the unknown U[N] (as the branch's limits on states and
+    freed controls), so the engine tests them with the other plain events in one array operation;
+    their values are those of the former functions U[N] − bound."""
+    from airship_cli.continuation.codim2.curve import bound_events
+    from airship_cli.continuation.detectors import Event, EventSet, event_detectors
+    low, high = bound_events(3, (-0.5, 2.0), "p1")
+    assert (low.unknown, low.value, high.unknown, high.value) == (3, -0.5, 3, 2.0)
+    assert low.stop and high.stop and low.kind == high.kind == "BOUND"
+    X = np.array([0.1, 0.2, 0.3, 0.7, 9.0])
+    assert low.test(X, None, None) == 0.7 + 0.5 and high.test(X, None, None) == 0.7 - 2.0
+    kappa_zero = Event("BT", kind="BT", stop=True, unknown=3)
+    (grouped,) = event_detectors((low, high, kappa_zero, Event("x", lambda u, lam: 1.0)), 4)
+    assert isinstance(grouped, EventSet)

@@ -41,20 +41,23 @@ def _evaluator(problem: TwoParameterProblem, st: ContinuationSettings) -> TwoPar
 
 
 def bound_events(N: int, bounds: tuple[float, float], name: str) -> list[Event]:
-    """Terminal events (kind BOUND) where U[N] (p1 on a curve) reaches a finite bound."""
+    """Terminal events (kind BOUND) where U[N] (p1 on a curve) reaches a finite bound (events on
+    one unknown: the engine tests them with the other such events in one array operation)."""
     lo, hi = bounds
     out = []
     if math.isfinite(lo):
-        out.append(Event(f"{name}_min", lambda U, p2: float(U[N]) - lo, kind="BOUND", stop=True))
+        out.append(Event(f"{name}_min", kind="BOUND", value=float(lo), stop=True, unknown=N))
     if math.isfinite(hi):
-        out.append(Event(f"{name}_max", lambda U, p2: float(U[N]) - hi, kind="BOUND", stop=True))
+        out.append(Event(f"{name}_max", kind="BOUND", value=float(hi), stop=True, unknown=N))
     return out
 
 
 def _engine_settings(st: ContinuationSettings, events: list[Event], zero_hopf: bool,
-                     **changes) -> ContinuationSettings:
-    return dataclasses.replace(st, detectors=(HOPF,) if zero_hopf else (), compute_lyapunov=False,
-                               events=(*st.events, *events), **changes)
+                     detectors: tuple = (), **changes) -> ContinuationSettings:
+    """The curve's run: ``detectors`` (events with tests of their own) and the plain ``events``
+    after the user's, which the engine tests together."""
+    return dataclasses.replace(st, detectors=((HOPF,) if zero_hopf else ()) + tuple(detectors),
+                               compute_lyapunov=False, events=(*st.events, *events), **changes)
 
 
 def _run_segment(system, U0: np.ndarray, p2: float, st: ContinuationSettings, callback: Callback) -> Branch:
@@ -103,13 +106,14 @@ def continue_hopf_curve(problem: TwoParameterProblem, u, p1: float, p2: float, o
     branches: list[Branch] = []
     remaining = st.max_points
     while remaining > 1 and len(branches) < MAX_SEGMENTS:
-        events = [Event("BT", lambda U, p: float(U[-1]), kind="BT", stop=True), *system.spectrum_events(),
+        events = [Event("BT", kind="BT", stop=True, unknown=ev.N + 1),  # κ = 0
                   Event("off_hopf_set", system.off_curve_test, kind="END", stop=True)]
         if U0[-1] > 0.0:
             system.last_l1 = 0.0
             events.append(Event("GH", system.lyapunov_test, kind="GH"))
         events += bound_events(ev.N, p1_bounds, problem.parameter_names[0])
-        est = _engine_settings(st, events, False, max_points=remaining, direction=direction)
+        est = _engine_settings(st, events, False, tuple(system.spectrum_events()), max_points=remaining,
+                               direction=direction)
         branch = _run_segment(system, U0, lam0, est, callback)
         if branches and system.off_curve_test(branch.unknowns[0], float(branch.parameter[0])) > 0.0:
             break  # the restart past the BT landed off the Hopf set: end the curve at the BT
