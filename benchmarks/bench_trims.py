@@ -103,9 +103,10 @@ def level_turn() -> list[tuple[str, float, float, int, int]]:
 
 def run_parts() -> dict[str, float]:
     """Where level_turn's ``run_continuation`` spends its time on the compiled path (CPU s, best of a few):
-    the start trim, the engine's two branches, their derived data (controls, outputs, feasibility, special
-    points, stitched), the spectra with the altitude mode, and the one-BLAS-thread guard around the run."""
-    from airship_cli.api import load_scenario
+    the whole run, the start trim, the engine's two branches, their derived data (controls, outputs,
+    feasibility, special points, stitched), the spectra with the altitude mode, the one-BLAS-thread guard
+    around the run, and the rest of the whole run (warnings, design data, the result record)."""
+    from airship_cli.api import load_scenario, run_continuation
     from airship_cli.continuation.threads import one_blas_thread
     from airship_cli.maneuver import run as mrun
     from airship_cli.maneuver.convert import to_trim_branch
@@ -124,8 +125,10 @@ def run_parts() -> dict[str, float]:
     stitched, main = _best(lambda: stitch(pieces, "main"))
     altitude, _ = _best(lambda: with_altitude_mode(main, vehicle))
     guard, _ = _best(one_blas_thread(lambda: None))
-    return {"start trim": start, "engine branches": engine, "derived data": derived + stitched,
-            "altitude spectra": altitude, "BLAS guard": guard}
+    whole, _ = _best(lambda: run_continuation(scenario))
+    parts = {"start trim": start, "engine branches": engine, "derived data": derived + stitched,
+             "altitude spectra": altitude, "BLAS guard": guard}
+    return {"whole run": whole, **parts, "the rest": max(whole - sum(parts.values()), 0.0)}
 
 
 def _scenario_problem(name: str, extra: str = ""):
@@ -213,8 +216,8 @@ def main() -> None:
               f"   {whole / whole0:4.1f}x (run) {engine / engine0:4.1f}x (engine)")
     print(f"  target >= {TRIMS_TARGET:.0f} trims/s")
     parts = run_parts()
-    print("  the run's parts (ms CPU, compiled path): " + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in parts.items())
-          + f"; the rest {max(whole0 - sum(parts.values()), 0.0) * 1e3:.2f}")
+    print("  the run's parts (ms CPU, compiled path, each its best): "
+          + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in parts.items()))
     fd, analytic_f, engine, n = lorenz()
     print(f"Lorenz branch, {n} points: generic scenario (user f, FD Jacobian in one batched call) vs analytic")
     print(f"  generic, FD Jacobian         {n / fd:7.0f} pts/s")
