@@ -43,7 +43,9 @@ class ContinuationSettings:
       uses it up ends at its last accepted point with stop reason ``MAX_WALL``.
     - ``detectors``: the special points detected and located (:mod:`.detectors`; by default the
       engine's folds, branch points and Hopf points), ``events`` the user's :class:`Event`s
-      after them; ``compute_lyapunov``: Hopf points record their first Lyapunov coefficient.
+      after them (tested together as one :class:`.detectors.EventSet`: those on one unknown,
+      ``Event(unknown=i)``, in one array operation); ``compute_lyapunov``: Hopf points record
+      their first Lyapunov coefficient.
     - ``block_size``: for batched models, up to this many consecutive points are predicted and
       corrected together (see :mod:`.block`): fewer, larger residual calls, which pays off when
       a model call has a high fixed cost; 1 (the default) turns blocks off.
