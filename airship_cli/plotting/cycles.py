@@ -101,7 +101,7 @@ def amplitude_figure(record, trims, title: str) -> Figure:
             ax.plot(display_values(hopf.parameter, trims.parameter_unit),
                     display_values(hopf.states[trim_index], unit), hopf_mark, color=hopf_colour, ms=8,
                     mec="black", mew=0.8, zorder=5)
-        frame_window(ax, px_cycles)   # the cycles and the branch around them, not the whole branch
+        frame_window(ax, px_cycles, display_values(np.r_[b.state_max[:, k], b.state_min[:, k]], unit))   # the cycles
         if trim_index is not None and eq is not None:
             _faint(ax, px_trims, display_values(trims.states[:, trim_index], unit))
         ax.set_xlabel(axis_label(b.parameter_name, record.parameter_unit, symbols))

@@ -48,9 +48,11 @@ def _data_lines(ax) -> list:
     return [line for line in ax.get_lines() if line.get_transform() == ax.transData]
 
 
-def frame_window(ax, x_values, pad: float = WINDOW_PAD) -> None:
+def frame_window(ax, x_values, y_values=None, pad: float = WINDOW_PAD) -> None:
     """x: the span of ``x_values`` widened by ``pad`` on each side (no further than any line is drawn);
-    y: the range of every line's points inside that x window (padded by Y_PAD)."""
+    y: the range of every line's points inside that x window (padded by Y_PAD). With ``y_values`` (the
+    cycles' max and min): their range, and the other lines' points in the window only as far as one
+    such range beyond it (the branch around the cycles, not a far equilibrium at -90 deg)."""
     x = _finite(x_values)
     if x.size == 0:
         return
@@ -58,18 +60,25 @@ def frame_window(ax, x_values, pad: float = WINDOW_PAD) -> None:
     drawn = _finite(np.concatenate([np.asarray(line.get_xdata(), dtype=float).ravel() for line in _data_lines(ax)]
                                    or [x]))
     lo, hi = max(lo, min(float(drawn.min()), float(x.min()))), min(hi, max(float(drawn.max()), float(x.max())))
-    ys = []
+    ax.set_xlim(lo, hi)
+    y = _window_y(ax, lo, hi)
+    core = _finite(y_values) if y_values is not None else np.empty(0)
+    if core.size:
+        c_lo, c_hi = padded(float(core.min()), float(core.max()), 1.0)
+        y = np.concatenate([core, y[(y >= c_lo) & (y <= c_hi)]])
+    if y.size:
+        ax.set_ylim(*padded(float(y.min()), float(y.max()), Y_PAD))
+
+
+def _window_y(ax, lo: float, hi: float) -> np.ndarray:
+    """The y of every point of the axes' lines with lo <= x <= hi."""
+    ys = [np.empty(0)]
     for line in _data_lines(ax):
         lx = np.asarray(line.get_xdata(), dtype=float)
         ly = np.asarray(line.get_ydata(), dtype=float)
-        if lx.shape != ly.shape or lx.size == 0:
-            continue
-        inside = (lx >= lo) & (lx <= hi) & np.isfinite(ly)
-        ys.append(ly[inside])
-    y = np.concatenate(ys) if ys else np.empty(0)
-    ax.set_xlim(lo, hi)
-    if y.size:
-        ax.set_ylim(*padded(float(y.min()), float(y.max()), Y_PAD))
+        if lx.shape == ly.shape and lx.size:
+            ys.append(ly[(lx >= lo) & (lx <= hi) & np.isfinite(ly)])
+    return np.concatenate(ys)
 
 
 def frame_y(ax, y_values, pad: float = Y_PAD) -> None:

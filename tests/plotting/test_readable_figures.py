@@ -26,6 +26,7 @@ from airship_cli.plotting.framing import (
     WINDOW_PAD,
     Y_PAD,
     frame_curve_figures,
+    frame_window,
 )
 from airship_cli.plotting.loci import loci_figure
 from airship_cli.plotting.palette import distinct_colours
@@ -66,6 +67,25 @@ def test_cycle_amplitude_axes_frame_the_cycles_and_the_branch_around_them():
         scale = math.degrees(1.0) if record.state_units[k] in ("rad", "rad/s") else 1.0
         y0, y1 = ax.get_ylim()   # every cycle's max and min inside the frame
         assert y0 <= scale * record.branch.state_min[:, k].min() and scale * record.branch.state_max[:, k].max() <= y1
+
+
+def test_cycle_frame_keeps_the_branch_near_the_cycles_and_leaves_out_a_far_equilibrium():
+    x = np.linspace(-0.55, 0.4, 40)
+    top, bottom = 1.0 + 10.0 * np.sin(np.linspace(0.0, np.pi, 40)), np.zeros(40)   # the cycles: 0 to 11 deg
+    fig = new_figure(3.0)
+    ax = fig.add_subplot(1, 1, 1)
+    for y in (top, bottom):
+        ax.plot(x, y)
+    ax.plot(np.linspace(-2.0, 25.0, 200), np.linspace(14.0, -40.0, 200))   # the branch through them
+    ax.plot(x, np.full(40, -190.0))                                       # an equilibrium far below
+    frame_window(ax, x, np.r_[top, bottom])
+    lo, hi = ax.get_ylim()
+    assert lo > -190.0 and hi < 25.0                      # not squashed by the far equilibrium
+    assert lo <= 0.0 and 11.0 <= hi                       # every cycle inside
+    width = x.max() - x.min()
+    assert ax.get_xlim() == pytest.approx((x.min() - WINDOW_PAD * width, x.max() + WINDOW_PAD * width))
+    branch_y = 14.0 - 54.0 * (np.array(ax.get_xlim()) + 2.0) / 27.0   # the branch at the frame's edges
+    assert lo <= branch_y.min() and branch_y.max() <= hi  # the branch around the cycles is in the frame
 
 
 # 2. the two-parameter diagram frames its curves; --xlim/--ylim zoom any figure
