@@ -1,23 +1,20 @@
 """The data of an envelope figure: where in the plane (second parameter p2, branch parameter p1) the
-trims are stable and feasible, decided from the source branch's points and bounded by the curves.
+trims are stable and feasible, decided from the source branch's points, the curves bounding it.
 
-Stability changes only across fold and Hopf curves (not across a neutral-saddle stretch), feasibility
-only across saturation curves. On the source branch's own line p2 = p2₀ each curve crossing it has a
-good side: the side where the branch is stable (LP, H curves) or feasible (SAT curves) next to the
-crossing. Each stretch of stable feasible trims of the branch is then carried across p2 between the
-curves: at every p2 its lower edge is the highest curve (good side above) that lay below the stretch
-on the branch's line, its upper edge the lowest curve (good side below) that lay above it, clipped
-to the span of p1 of the branch and the curves. A curve constrains only on the piece of it (monotone
-in p2) that crosses the branch's line. Curves that do not cross it say nothing about which side is
-good and are not used. Where an edge curve's trims break one of the scenario's limits (other than its
-own saturation: e.g. |β| ≤ 30° past a corner in β) the region ends: limits without a curve of their
-own still bound it, conservatively: such columns are kept apart as ``unresolved`` (the curves do not
-tell where inside them the limit is met), unless the broken limit is on the second parameter itself
-(β for a curve in ``beta_target``), or has a saturation curve of its own that ran from edge to edge
-of the plane (every stop a range end or a ``stop_at`` event) and does not reach that column: the limit's
-boundary does not cross the column, so the column is infeasible throughout. The good side of a
-saturation curve is where its own limit holds on the branch (not every limit: next to a throttle
-saturation the rudder may be saturated on both sides). Pure data (SI): the figure code draws it.
+The curves cut the plane into cells (:mod:`.envelope_cells`: fold and Hopf curves bound stability, but
+not a neutral-saddle stretch; saturation curves bound feasibility). A cell is decided only where the
+branch passes (its line p2 = p2₀): stable and feasible where a run of the branch's points inside it is,
+i.e. at least one stable feasible trim exists there (several equilibria may coexist past a fold: the
+cell is shaded when one of them is stable and feasible); not, where every run is unstable or infeasible;
+undecided where no branch point lies (``undecided``: not shaded as stable) or where the branch's status
+changes inside the cell across no curve (a boundary with no curve of its own). Where an edge curve's
+trims break one of the scenario's limits (other than its own saturation: e.g. |β| ≤ 30° past a corner
+in β) the region ends: limits without a curve of their own still bound it, conservatively: such columns
+are kept apart as ``unresolved`` (the curves do not tell where inside them the limit is met), unless the
+broken limit is on the second parameter itself (β for a curve in ``beta_target``), or has a saturation
+curve of its own that ran from edge to edge of the plane (every stop a range end or a ``stop_at`` event)
+and does not reach that column: the limit's boundary does not cross the column, so the column is
+infeasible throughout. Pure data (SI): the figure code draws it.
 """
 
 from __future__ import annotations
@@ -27,92 +24,42 @@ from dataclasses import dataclass
 
 import numpy as np
 
-GRID = 400            # p2 samples across the plotted span
-BELOW, ABOVE = -1, 1  # the good side of a curve
+from airship_cli.plotting.envelope_cells import GOOD, MIXED, NONE, Cells, decompose, labels, walls
 
-
-@dataclass(frozen=True)
-class Bound:
-    """One curve as an edge: p1 = f(p2) on its monotone piece through the branch's line."""
-
-    name: str
-    p2: np.ndarray        # increasing
-    p1: np.ndarray        # NaN where the curve is no boundary (neutral saddle)
-    at_start: float       # p1 where it crosses the branch's line
-    side: int             # ABOVE: the good region is p1 > f(p2)
-    rows: np.ndarray      # the curve's row of each sample (for its outputs)
-    feasible: np.ndarray  # the scenario's limits (but the curve's own) hold at each sample
-    column: np.ndarray    # the limits on the second parameter's own quantity hold at each sample
-
-    def value(self, p2: np.ndarray) -> np.ndarray:
-        out = np.interp(p2, self.p2, self.p1, left=np.nan, right=np.nan)
-        return np.where((p2 >= self.p2[0]) & (p2 <= self.p2[-1]), out, np.nan)
-
-    def feasible_at(self, p2: np.ndarray) -> np.ndarray:
-        return np.interp(p2, self.p2, self.feasible.astype(float)) > 0.5
-
-    def column_at(self, p2: np.ndarray) -> np.ndarray:
-        return np.interp(p2, self.p2, self.column.astype(float)) > 0.5
+Layer = tuple[np.ndarray, np.ndarray]   # (lower, upper) p1 on the grid, NaN where the layer is empty
 
 
 @dataclass(frozen=True)
 class Region:
-    """Stable feasible band(s): for each stretch, ``lower``/``upper`` p1 (SI) at ``p2``; NaN: empty."""
+    """Stable feasible intervals on the grid ``p2``: layers of ``lower``/``upper`` p1 (SI; NaN: empty), one
+    per cell and interval of it at a column; ``edges``: per curve bounding it, (p1, fractional curve row)
+    where it is the region's edge (NaN elsewhere); ``unresolved``: stable, but an edge breaks a limit that
+    has no curve; ``undecided``: cells that no branch point decides."""
 
     p2: np.ndarray
-    stretches: tuple[tuple[np.ndarray, np.ndarray], ...]
-    bounds: tuple[Bound, ...]
-    unresolved: tuple[tuple[np.ndarray, np.ndarray], ...] = ()   # stable, but an edge breaks a limit
+    stretches: tuple[Layer, ...]
+    edges: dict[str, Layer]
+    unresolved: tuple[Layer, ...] = ()
+    undecided: tuple[Layer, ...] = ()
 
     @property
     def empty(self) -> bool:
         return not any(np.any(np.isfinite(lo)) for lo, _ in self.stretches)
 
     def interval_at(self, p2: float) -> list[tuple[float, float]]:
-        """The stable feasible p1 intervals at ``p2`` (interpolated on the grid)."""
-        out = []
+        """The stable feasible p1 intervals at ``p2`` (interpolated on the grid; touching ones merged)."""
+        found = []
         for lo, hi in self.stretches:
             a, b = float(np.interp(p2, self.p2, lo)), float(np.interp(p2, self.p2, hi))
             if math.isfinite(a) and math.isfinite(b) and a < b:
+                found.append((a, b))
+        out: list[tuple[float, float]] = []
+        for a, b in sorted(found):
+            if out and a <= out[-1][1] + 1e-12 * max(abs(b), 1.0):
+                out[-1] = (out[-1][0], max(out[-1][1], b))
+            else:
                 out.append((a, b))
         return out
-
-
-def _piece_through(curve, p2_0: float):
-    """(p2, p1, neutral) of the monotone-in-p2 piece of ``curve`` that crosses p2 = p2_0, increasing in p2."""
-    p1, p2 = curve.parameters[:, 0], curve.parameters[:, 1]
-    if len(p2) < 2 or not (np.min(p2) <= p2_0 <= np.max(p2)):
-        return None
-    turns = np.flatnonzero(np.diff(np.sign(np.diff(p2))) != 0) + 1
-    for a, b in zip([0, *turns.tolist()], [*turns.tolist(), len(p2) - 1], strict=True):
-        lo, hi = sorted((p2[a], p2[b]))
-        if lo <= p2_0 <= hi and b > a:
-            idx = np.arange(a, b + 1)
-            if p2[b] < p2[a]:
-                idx = idx[::-1]
-            return p2[idx], p1[idx], np.asarray(curve.neutral_saddle[idx], dtype=bool), idx
-    return None
-
-
-def _good_side(curve, c0: float, parameter: np.ndarray, status: np.ndarray) -> int:
-    """ABOVE, BELOW or 0 from the branch's ``status`` (stable, or its own limit holds) on either side of
-    the crossing p1 = c0."""
-    span = float(np.ptp(parameter)) or 1.0
-    order = np.argsort(parameter)
-    p, s = parameter[order], status[order]
-    below, above = p < c0 - 1e-9 * span, p > c0 + 1e-9 * span
-    near = 0.05 * span
-    lo = s[below & (p > c0 - near)]
-    hi = s[above & (p < c0 + near)]
-    side_lo = bool(lo[-1]) if lo.size else None   # the branch point nearest below
-    side_hi = bool(hi[0]) if hi.size else None
-    if side_lo is None and side_hi:
-        return ABOVE  # the branch ends at this curve (a stop_at limit): good where it exists
-    if side_hi is None and side_lo:
-        return BELOW
-    if side_lo is None or side_hi is None or side_lo == side_hi:
-        return 0
-    return ABOVE if side_hi else BELOW
 
 
 def saturated_quantity(curve) -> str | None:
@@ -136,17 +83,6 @@ def curve_feasibility(curve, limits, only: str | None = None, own: str | None = 
                 ok &= np.asarray(limit.holds(data[:, list(names).index(name)]), dtype=bool)
                 break
     return ok
-
-
-def _branch_status(curve, branch, limits) -> np.ndarray:
-    """Stable (LP, H curves), or the curve's own limit holds (SAT curves; the branch's feasibility
-    when the scenario's limits are not known)."""
-    own = saturated_quantity(curve)
-    if own is None:
-        return np.asarray(branch.stable, dtype=bool)
-    if not any(limit.quantity.name == own for limit in limits):
-        return np.asarray(branch.feasible, dtype=bool)
-    return curve_feasibility(branch, limits, only=own, own="")
 
 
 COMPLETE_ENDS = {"parameter_min", "parameter_max", "event", "closed_branch"}
@@ -176,98 +112,134 @@ def _column_feasibility(curve, limits, decided: dict[str, tuple[float, float]]) 
     return ok
 
 
-def _bound(curve, branch, p2_0: float, limits, decided=None) -> Bound | None:
-    if curve.kind not in ("LP", "H") and not curve.kind.startswith("SAT"):
-        return None
-    piece = _piece_through(curve, p2_0)
-    if piece is None:
-        return None
-    p2, p1, neutral, rows = piece
-    p1 = np.where(neutral, np.nan, p1)
-    c0 = float(np.interp(p2_0, p2, p1))
-    if not math.isfinite(c0):
-        return None
-    side = _good_side(curve, c0, np.asarray(branch.parameter, dtype=float), _branch_status(curve, branch, limits))
-    if not side:
-        return None
-    feasible = curve_feasibility(curve, limits)
-    column = _column_feasibility(curve, limits, decided or {})
-    return Bound(curve.name, p2, p1, c0, side, rows, feasible[rows], column[rows])
+def _row_flags(flags: np.ndarray, row: float) -> bool:
+    """A per-row flag of a curve at a fractional row (between two samples: the nearer one's)."""
+    return bool(flags[min(max(int(round(row)), 0), flags.size - 1)])
 
 
-def _stretches(branch) -> list[tuple[float, float]]:
-    ok = np.asarray(branch.stable, dtype=bool) & np.asarray(branch.feasible, dtype=bool)
-    p = np.asarray(branch.parameter, dtype=float)
-    out, start = [], None
-    for i, good in enumerate(ok):
-        if good and start is None:
-            start = i
-        if start is not None and (not good or i == len(ok) - 1):
-            end = i if good else i - 1
-            out.append(tuple(sorted((float(p[start]), float(p[end])))))
-            start = None
-    return out
+@dataclass(frozen=True)
+class _CurveFlags:
+    feasible: np.ndarray   # the scenario's limits but the curve's own hold at each sample
+    column: np.ndarray     # the limits decided for the whole column hold at each sample
+
+
+def _wall_flags(cells: Cells, s: int, p2: float, flags: list[_CurveFlags], curve_of: np.ndarray):
+    """(feasible, column ok, curve index, fractional row) of segment ``s`` at ``p2``; a plane edge (s < 0)
+    is feasible."""
+    if s < 0:
+        return True, True, -1, math.nan
+    row = cells.seg.row_at(s, p2)
+    f = flags[int(curve_of[cells.seg.wall[s]])]
+    return _row_flags(f.feasible, row), _row_flags(f.column, row), int(curve_of[cells.seg.wall[s]]), row
+
+
+def _second_parameter_ok(curves, limits, grid: np.ndarray) -> np.ndarray:
+    """(G,) True where the limits on the second parameter's own quantity (β for ``beta_target``) hold."""
+    name = curves[0].parameter_names[1].removesuffix("_target")
+    ok = np.ones(grid.shape, dtype=bool)
+    for limit in limits:
+        if limit.quantity.name == name:
+            ok &= np.asarray(limit.holds(grid), dtype=bool)
+    return ok
+
+
+class _Layers:
+    """Intervals gathered per (cell, ordinal, kind) into layers over the grid."""
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self.layers: dict[tuple[str, int, int], Layer] = {}
+
+    def add(self, kind: str, cell: int, ordinal: int, j: int, lo: float, hi: float) -> None:
+        key = (kind, cell, ordinal)
+        if key not in self.layers:
+            self.layers[key] = (np.full(self.size, np.nan), np.full(self.size, np.nan))
+        self.layers[key][0][j], self.layers[key][1][j] = lo, hi
+
+    def of(self, kind: str) -> tuple[Layer, ...]:
+        return tuple(v for (k, _, _), v in self.layers.items() if k == kind)
 
 
 def stable_feasible_region(curves: list, branch, p2_0: float, limits=(),
                            span: tuple[float, float] | None = None) -> Region:
-    """The stable feasible region of ``branch`` (at p2 = ``p2_0``, SI) carried across p2 by ``curves``
-    (sharing their pair of parameters; ``limits`` the scenario's), sampled on ``span`` (default: all
-    the curves' p2)."""
+    """The stable feasible region of the plane of ``curves`` (sharing their pair of parameters) decided by
+    ``branch`` (at p2 = ``p2_0``, SI; ``limits`` the scenario's), on ``span`` of p2 (default: the curves')."""
     p2_all = np.concatenate([c.parameters[:, 1] for c in curves] + [[p2_0]])
     lo2, hi2 = span if span is not None else (float(np.min(p2_all)), float(np.max(p2_all)))
     corners = [p.parameters[1] for c in curves for p in c.special_points if p.kind in ("SAT", "H")
                and lo2 <= p.parameters[1] <= hi2]   # a column at every crossing: corners fall on the grid
-    grid = np.unique(np.concatenate([np.linspace(lo2, hi2, GRID), [p2_0], corners]))
-    decided = _decided_spans(curves)
-    bounds = tuple(b for b in (_bound(c, branch, p2_0, limits, decided) for c in curves) if b is not None)
-    p1_all = np.concatenate([c.parameters[:, 0] for c in curves] + [np.asarray(branch.parameter, dtype=float)])
-    p1_min, p1_max = float(np.min(p1_all)), float(np.max(p1_all))
-    stretches, unresolved = [], []
-    for a, b in _stretches(branch):
-        tol = 1e-6 * max(p1_max - p1_min, 1e-12)
-        lower, upper = np.full(grid.shape, p1_min), np.full(grid.shape, p1_max)
-        edge_ok = np.ones(grid.shape, dtype=bool), np.ones(grid.shape, dtype=bool)
-        column_ok = np.ones(grid.shape, dtype=bool)
-        for bd in bounds:
-            values = bd.value(grid)
-            if bd.side == ABOVE and bd.at_start <= a + tol:
-                active = values > lower
-                lower = np.where(active, values, lower)
-                edge_ok[0][active] = bd.feasible_at(grid[active])
-                column_ok[active] &= bd.column_at(grid[active])
-            elif bd.side == BELOW and bd.at_start >= b - tol:
-                active = values < upper
-                upper = np.where(active, values, upper)
-                edge_ok[1][active] = bd.feasible_at(grid[active])
-                column_ok[active] &= bd.column_at(grid[active])
-        open_ = lower < upper
-        empty = ~open_ | ~edge_ok[0] | ~edge_ok[1]
-        stretches.append((np.where(empty, np.nan, lower), np.where(empty, np.nan, upper)))
-        cut = open_ & empty & column_ok
-        unresolved.append((np.where(cut, lower, np.nan), np.where(cut, upper, np.nan)))
-    return Region(grid, tuple(stretches), bounds, tuple(unresolved))
+    parameter = np.asarray(branch.parameter, dtype=float)
+    p1_all = np.concatenate([c.parameters[:, 0] for c in curves] + [parameter])
+    cells = decompose(curves, lo2, hi2, (float(np.min(p1_all)), float(np.max(p1_all))), [p2_0, *corners])
+    located = np.zeros(parameter.shape, dtype=bool)
+    located[[sp.index + 1 for sp in branch.special_points if 0 <= sp.index + 1 < parameter.size]] = True
+    good = np.asarray(branch.stable, dtype=bool) & np.asarray(branch.feasible, dtype=bool)
+    decided = labels(cells, p2_0, parameter, good, located)
+    decided_spans = _decided_spans(curves)
+    flags = [_CurveFlags(curve_feasibility(c, limits), _column_feasibility(c, limits, decided_spans)) for c in curves]
+    curve_of = np.array([w.curve for w in walls(curves)], dtype=int)
+    grid = cells.columns
+    p2_ok = _second_parameter_ok(curves, limits, grid)
+    layers, edges = _Layers(grid.size), {}
+    for j, p2 in enumerate(grid):
+        k = min(j, len(cells.order) - 1)
+        lower, upper = cells.bounds(k, 0 if k == j else 1)
+        seen: dict[tuple[str, int], int] = {}
+        for g, (lo, hi) in enumerate(zip(lower, upper, strict=True)):
+            if not hi > lo:
+                continue
+            c = int(cells.cell[k][g])
+            below = int(cells.order[k][g - 1]) if g > 0 else -1
+            above = int(cells.order[k][g]) if g < cells.order[k].size else -1
+            kind = _interval_kind(decided.get(c, NONE), p2_ok[j], _wall_flags(cells, below, p2, flags, curve_of),
+                                  _wall_flags(cells, above, p2, flags, curve_of))
+            if kind is None:
+                continue
+            ordinal = seen.get((kind, c), 0)
+            seen[(kind, c)] = ordinal + 1
+            layers.add(kind, c, ordinal, j, lo, hi)
+            if kind == GOOD:
+                _record_edges(edges, curves, grid.size, j, (lo, below), (hi, above), cells, p2, flags, curve_of)
+    return Region(grid, layers.of(GOOD), edges, layers.of("unresolved"), layers.of("undecided"))
+
+
+def _interval_kind(label: str, p2_ok: bool, lower, upper) -> str | None:
+    """GOOD, "unresolved", "undecided" or None (not stable feasible, or decided infeasible) of an interval."""
+    column_ok = p2_ok and lower[1] and upper[1]
+    if label == GOOD:
+        if lower[0] and upper[0] and p2_ok:
+            return GOOD
+        return "unresolved" if column_ok else None
+    if label in (NONE, MIXED):
+        return "undecided" if column_ok else None
+    return None
+
+
+def _record_edges(edges: dict, curves, size: int, j: int, low, high, cells: Cells, p2: float, flags,
+                  curve_of) -> None:
+    for value, s in (low, high):
+        if s < 0:
+            continue
+        _, _, i, row = _wall_flags(cells, s, p2, flags, curve_of)
+        name = curves[i].name
+        if name not in edges:
+            edges[name] = (np.full(size, np.nan), np.full(size, np.nan))
+        edges[name][0][j], edges[name][1][j] = value, row
 
 
 def edge_outputs(region: Region, curves: dict, names: tuple[str, ...]) -> dict[str, dict[str, np.ndarray]]:
-    """Per bounding curve, the outputs ``names`` (SI, interpolated on the grid) where that curve is the
-    region's edge (NaN elsewhere): e.g. the turn rate and radius along the envelope's edge."""
+    """Per bounding curve, the outputs ``names`` (SI, interpolated along the curve on the grid) where that
+    curve is the region's edge (NaN elsewhere): e.g. the turn rate and radius along the envelope's edge."""
     out = {}
-    for bd in region.bounds:
-        curve = curves[bd.name]
-        if not all(n in curve.output_names for n in names):
+    for name, (_, rows) in region.edges.items():
+        curve = curves.get(name)
+        if curve is None or not all(n in curve.output_names for n in names) or not np.any(np.isfinite(rows)):
             continue
-        values = bd.value(region.p2)
-        on_edge = np.zeros(region.p2.shape, dtype=bool)
-        for lo, hi in region.stretches:
-            edge = lo if bd.side == ABOVE else hi
-            scale = max(float(np.nanmax(np.abs(edge))) if np.any(np.isfinite(edge)) else 1.0, 1e-12)
-            on_edge |= np.isfinite(edge) & (np.abs(values - edge) <= 1e-9 * scale)
-        if not on_edge.any():
-            continue
+        on_edge = np.isfinite(rows)
+        at = np.where(on_edge, rows, 0.0)
         series = {}
-        for name in names:
-            column = curve.outputs[bd.rows, list(curve.output_names).index(name)]
-            series[name] = np.where(on_edge, np.interp(region.p2, bd.p2, column), np.nan)
-        out[bd.name] = series
+        for n in names:
+            column = curve.outputs[:, list(curve.output_names).index(n)]
+            series[n] = np.where(on_edge, np.interp(at, np.arange(column.size), column), np.nan)
+        out[name] = series
     return out

@@ -107,10 +107,12 @@ def _crossing_markers(curves) -> dict[str, str]:
 def _draw_curve(ax, curve, tint: str, crossings: dict[str, str]) -> None:
     x = display_values(curve.parameters[:, 1], curve.parameter_units[1])
     y = display_values(curve.parameters[:, 0], curve.parameter_units[0])
+    named = False   # the legend names the curve at its first solid stretch (it may start neutral-saddle)
     for a, b in _split(curve.neutral_saddle):
         dotted = bool(curve.neutral_saddle[a])
         ax.plot(x[a:b], y[a:b], ":" if dotted else "-", color=tint, lw=LINE_WIDTH,
-                label=None if dotted or a else f"{curve.name} ({curve.kind})")
+                label=None if dotted or named else f"{curve.name} ({curve.kind})")
+        named = named or not dotted
     for p in curve.special_points:
         px = float(display_values(p.parameters[1], curve.parameter_units[1]))
         py = float(display_values(p.parameters[0], curve.parameter_units[0]))
@@ -137,18 +139,28 @@ def _source_branch(ax, branch, curve) -> None:
             labelled = True
 
 
+SHADES = (  # (region layers, legend, style): what the envelope's shading says
+    (lambda r: r.stretches, "stable and feasible (envelope): at least one stable feasible trim",
+     {"color": STABLE_FEASIBLE_COLOR, "alpha": 0.18}),
+    (lambda r: r.unresolved, "undecided: an edge breaks a limit that has no curve here",
+     {"facecolor": "none", "edgecolor": STABLE_FEASIBLE_COLOR, "hatch": "//", "alpha": 0.35}),
+    (lambda r: r.undecided, "undecided: no branch point in this cell of the curves",
+     {"facecolor": "none", "edgecolor": "0.6", "hatch": "..", "alpha": 0.35}),
+)
+
+
 def _shade(ax, region: Region, curve) -> None:
+    """The region's layers: stable feasible filled, unresolved and undecided cells hatched, each named
+    once in the legend."""
     x = display_values(region.p2, curve.parameter_units[1])
-    for i, (lo, hi) in enumerate(region.stretches):
-        ax.fill_between(x, display_values(lo, curve.parameter_units[0]), display_values(hi, curve.parameter_units[0]),
-                        where=np.isfinite(lo), color=STABLE_FEASIBLE_COLOR, alpha=0.18, lw=0, interpolate=False,
-                        label=None if i else "stable and feasible trims (envelope)")
-    for i, (lo, hi) in enumerate(region.unresolved):
-        if np.any(np.isfinite(lo)):
-            ax.fill_between(x, display_values(lo, curve.parameter_units[0]),
-                            display_values(hi, curve.parameter_units[0]), where=np.isfinite(lo), facecolor="none",
-                            edgecolor=STABLE_FEASIBLE_COLOR, hatch="//", alpha=0.35, lw=0,
-                            label=None if i else "undecided: an edge breaks a limit that has no curve here")
+    for layers, label, style in SHADES:
+        named = False
+        for lo, hi in layers(region):
+            if np.any(np.isfinite(lo)):
+                ax.fill_between(x, display_values(lo, curve.parameter_units[0]),
+                                display_values(hi, curve.parameter_units[0]), where=np.isfinite(lo), lw=0,
+                                interpolate=False, label=None if named else label, **style)
+                named = True
 
 
 def _turn_text(rate: float, radius: float) -> str:
