@@ -230,11 +230,12 @@ def _run(ev: Evaluator, X: np.ndarray, t: np.ndarray, J: np.ndarray, st: Continu
         stop, message = yield from _points(ev, loc, out, prev, X, t, st)
     except KeyboardInterrupt:
         stop, message = StopReason.INTERRUPTED, f"interrupted (Ctrl-C) after {ev.problem.parameter_name} = " \
-            f"{out.X[-1][-1]:.10g}" if out.X else "interrupted (Ctrl-C)"
+            f"{ev.problem.describe_parameter(out.X[-1][-1], '.10g')}" if out.X else "interrupted (Ctrl-C)"
     except (np.linalg.LinAlgError, FloatingPointError) as exc:   # the model gave NaN/inf (or LAPACK failed)
         stop = StopReason.NON_FINITE
         message = (f"the model gave non-finite values (NaN or inf) beyond {ev.problem.parameter_name} = "
-                   f"{out.X[-1][-1]:.10g} ({exc}); try smaller steps or a narrower range")
+                   f"{ev.problem.describe_parameter(out.X[-1][-1], '.10g')} ({exc}); try smaller steps or a "
+                   "narrower range")
     return out.finish(stop, message)
 
 
@@ -258,7 +259,7 @@ def _points(ev: Evaluator, loc: Locator, out: _Builder, prev: PointRecord, X: np
             break
         if time.monotonic() >= deadline:
             stop, message = StopReason.MAX_WALL, (f"used up the wall-clock budget max_wall_s = {st.max_wall_s:g} s "
-                                                  f"after {name} = {prev.X[-1]:.10g}")
+                                                  f"after {name} = {ev.problem.describe_parameter(prev.X[-1], '.10g')}")
             break
         records: list[PointRecord] = []
         if use_blocks and k_block > 1 and remaining > 1:
@@ -270,7 +271,7 @@ def _points(ev: Evaluator, loc: Locator, out: _Builder, prev: PointRecord, X: np
             if step is None:
                 stop = StopReason.MIN_STEP
                 message = (f"the corrector failed at the minimum step {st.min_step:g} after "
-                           f"{name} = {prev.X[-1]:.10g}")
+                           f"{name} = {ev.problem.describe_parameter(prev.X[-1], '.10g')}")
                 break
             X, J, factors, t, it, h, cos_turn = step
             cur = loc.analyze(X, t, J, factors, h, it, finite=True)
@@ -401,4 +402,4 @@ def switch_branch(problem: Problem, branch: Branch, point: SpecialPoint,
                 return BranchRun(_run(ev, X, t1, J1, st)).run(callback)
         h = max(0.5 * h, st.min_step)
     raise ConvergenceError(f"could not step onto the second branch at {problem.parameter_name} = "
-                           f"{point.parameter:.10g}", residual_norm=math.nan)
+                           f"{problem.describe_parameter(point.parameter, '.10g')}", residual_norm=math.nan)

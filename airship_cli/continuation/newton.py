@@ -46,21 +46,21 @@ def newton_fixed_parameter(ev: Evaluator, X: np.ndarray, tol: float,
     fold, where the point is still a regular start for pseudo-arclength continuation."""
     N = ev.N
     X = np.array(X, dtype=float)
-    name = ev.problem.parameter_name
     lam = X[-1]
+    at = f"{ev.problem.parameter_name} = {ev.problem.describe_parameter(lam, '.10g')}"   # as messages write it
     nfev0 = ev.n_function_evals
     f = ev.f_checked(X)
     res = float(np.max(np.abs(f)))
     for it in range(1, max_iter + 1):
         if not math.isfinite(res):
-            raise _fail(ev, f"the residual is not finite at {name} = {lam:.10g}", res, it - 1)
+            raise _fail(ev, f"the residual is not finite at {at}", res, it - 1)
         J = ev.jacobian(X, f)
         if it == 1 and residual_ratio(f, J, X, ev.scale) <= tol:
             return X, CorrectionInfo(iterations=0, residual_norm=res,
                                      n_function_evals=ev.n_function_evals - nfev0)
         lu, piv, info = _dgetrf(J[:, :N])
         if info > 0:
-            raise _fail(ev, f"singular Jacobian in Newton at {name} = {lam:.10g} (residual norm "
+            raise _fail(ev, f"singular Jacobian in Newton at {at} (residual norm "
                             f"{res:.3e}); is the guess at a fold or branch point?", res, it)
         du, _ = _dgetrs(lu, piv, f)
         w = ev.weights(X)[:N]
@@ -78,7 +78,7 @@ def newton_fixed_parameter(ev: Evaluator, X: np.ndarray, tol: float,
         if t * float(np.max(np.abs(du) * w)) <= tol and math.isfinite(res):
             return X, CorrectionInfo(iterations=it, residual_norm=res,
                                      n_function_evals=ev.n_function_evals - nfev0)
-    raise _fail(ev, f"Newton did not converge at {name} = {lam:.10g}: residual norm {res:.3e} "
+    raise _fail(ev, f"Newton did not converge at {at}: residual norm {res:.3e} "
                     f"after {max_iter} iterations", res, max_iter)
 
 

@@ -48,9 +48,9 @@ class Problem:
     # how people read a value of the parameter in messages ("5 deg" for 0.0873 rad); None: "%g" of the value
     parameter_text: Callable[[float], str] | None = None
 
-    def describe_parameter(self, value: float) -> str:
-        """A parameter value as the messages write it (``parameter_text``, else ``%g``)."""
-        return self.parameter_text(value) if self.parameter_text is not None else f"{value:g}"
+    def describe_parameter(self, value: float, spec: str = "g") -> str:
+        """A parameter value as the messages write it (``parameter_text``, else formatted by ``spec``)."""
+        return self.parameter_text(value) if self.parameter_text is not None else format(float(value), spec)
 
     def __post_init__(self) -> None:
         if not callable(self.residual):

@@ -150,3 +150,18 @@ def test_an_airship_branch_message_gives_its_elevator_bound_in_degrees():
     message = result.branches["main"].message
     bounds = [part for part in message.split("; ") if "reached parameter_" in part]
     assert bounds and all(part.rstrip().endswith(" deg") for part in bounds), message
+
+
+def test_a_newton_failure_names_the_parameter_in_the_callers_display_unit():
+    import math
+
+    import numpy as np
+
+    from airship_cli.continuation import ContinuationSettings, Problem, correct
+    from airship_cli.errors import ConvergenceError
+    from airship_cli.units import DisplayText
+
+    problem = Problem(residual=lambda u, lam: np.array([math.nan]), n_unknowns=1, parameter_name="elevator",
+                      parameter_text=DisplayText("rad"))
+    with pytest.raises(ConvergenceError, match=r"not finite at elevator = 5 deg"):
+        correct(problem, np.zeros(1), math.radians(5.0), ContinuationSettings())

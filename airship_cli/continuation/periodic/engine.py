@@ -157,7 +157,8 @@ def run_cycles(problem: CycleProblem, start: CyclePoint, st: CycleSettings,
                progress: Progress | None = None) -> CycleBranch:
     """Continue the branch of cycles from the converged ``start`` along its tangent."""
     if not st.parameter_min <= start.parameter <= st.parameter_max:
-        raise ValueError(f"the first cycle, at {problem.parameter_name} = {start.parameter:.10g}, is outside "
+        raise ValueError(f"the first cycle, at {problem.parameter_name} = "
+                         f"{problem.describe_parameter(start.parameter)}, is outside "
                          f"[{st.parameter_min:g}, {st.parameter_max:g}]")
     stepper, tests = _Stepper(problem, st), _tests(st)
     out = BranchBuilder(problem, st, limits or {})

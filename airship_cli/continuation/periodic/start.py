@@ -90,7 +90,8 @@ def start_from_guess(problem: CycleProblem, mesh: Mesh, X: np.ndarray, orient: n
     """Correct the guess X at its λ and take the tangent with ⟨orient, t⟩ > 0."""
     res = correct_fixed_parameter(problem, mesh, X, st.newton_tol, st.start_max_iter)
     if res is None:
-        raise ConvergenceError(f"the starting cycle at {problem.parameter_name} = {X[-1]:.10g} did not converge")
+        raise ConvergenceError(f"the starting cycle at {problem.parameter_name} = "
+                               f"{problem.describe_parameter(X[-1])} did not converge")
     Xc, it = res
     point = finish_point(problem, mesh, Xc, phase_row(mesh, Xc[:-2].reshape(-1, problem.n_states)),
                          orient, st.multiplier_tol, it, period_weight=st.period_weight)
@@ -134,12 +135,12 @@ def start_at_hopf(problem: CycleProblem, x0, lam0: float, omega: float, l1: floa
         ratio = scaled_size(problem, mesh, point.X) / scaled_size(problem, mesh, X)
         if abs(ratio - 1.0) <= AMPLITUDE_TOL:
             return point
-        refused.append(f"{ratio:.3g}x at {problem.parameter_name} = {X[-1]:.10g}")
+        refused.append(f"{ratio:.3g}x at {problem.parameter_name} = {problem.describe_parameter(X[-1])}")
         offset *= 0.5
     why = f"; cycles of another size than the normal form's were refused ({', '.join(refused)})" if refused else ""
     raise ConvergenceError(f"no cycle could be started from the Hopf point at {problem.parameter_name} = "
-                           f"{lam0:.10g} with offsets {first:.3g} down to {offset * 2.0:.3g}{why}; "
-                           f"try a smaller 'offset'")
+                           f"{problem.describe_parameter(lam0)} with offsets {first:.3g} down to "
+                           f"{offset * 2.0:.3g}{why}; try a smaller 'offset'")
 
 
 def settled_period(t: np.ndarray, x: np.ndarray, closure_tol: float = 1e-3) -> tuple[float, float, int]:
