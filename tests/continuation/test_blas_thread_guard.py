@@ -33,3 +33,17 @@ def test_blas_controller_is_reused_until_a_module_is_imported(monkeypatch):
 def test_guarded_call_returns_the_same_numbers():
     a = np.random.default_rng(3).standard_normal((8, 8))
     assert np.array_equal(threads.one_blas_thread(np.linalg.eigvals)(a), np.linalg.eigvals(a))
+
+
+def test_a_process_pinned_by_its_environment_needs_no_guard_nor_threadpoolctl():
+    import subprocess
+
+    probe = ("import sys, airship_cli.cli, numpy; from airship_cli.continuation import threads; "
+             "import numpy as np; threads.one_blas_thread(np.linalg.eigvals)(np.eye(3)); "
+             "print(threads._pinned['by_environment'], 'threadpoolctl' in sys.modules)")
+    clean = {k: v for k, v in __import__("os").environ.items() if not k.endswith("_NUM_THREADS")}
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=clean, check=True)
+    assert out.stdout.split() == ["True", "False"]
+    chosen = dict(clean, OPENBLAS_NUM_THREADS="2")          # a user's own setting: the guard stays on
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=chosen, check=True)
+    assert out.stdout.split() == ["False", "True"]
