@@ -28,7 +28,7 @@ def _lint_imports(cwd: Path, *contracts: str) -> subprocess.CompletedProcess:
 def test_layer_contracts_are_kept():
     run = _lint_imports(ROOT)
     assert run.returncode == 0, run.stdout + run.stderr
-    assert "5 kept, 0 broken" in run.stdout
+    assert "6 kept, 0 broken" in run.stdout
 
 
 # (contract id, module of the copy, import added to it): one import each contract forbids
@@ -37,6 +37,7 @@ VIOLATIONS = [
     ("engine", "continuation/periodic/floquet.py", "from airship_cli.results import hdf5"),
     ("model", "model/aero.py", "from airship_cli.continuation import newton"),
     ("model", "model/atmosphere.py", "import airship_cli.scenario.schema"),
+    ("kernels", "kernels/loader.py", "import airship_cli.model.names"),               # build-time only, by name
     ("results-sink", "results/atomic.py", "import airship_cli.simulation.run"),
     ("results-sink", "results/cycles.py", "from airship_cli.batch import runner"),
     ("cli-on-top", "plotting/style.py", "from airship_cli.cli import display"),        # the old back-arrow
@@ -53,7 +54,7 @@ def package_copy(tmp_path_factory) -> Path:
                     ignore=shutil.ignore_patterns("__pycache__", "*.nbc", "*.nbi"))
     shutil.copy(ROOT / "pyproject.toml", where / "pyproject.toml")
     kept = _lint_imports(where)
-    assert kept.returncode == 0 and "5 kept, 0 broken" in kept.stdout   # the copy as it is keeps every contract
+    assert kept.returncode == 0 and "6 kept, 0 broken" in kept.stdout   # the copy as it is keeps every contract
     return where
 
 
