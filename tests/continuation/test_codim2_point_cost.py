@@ -243,3 +243,16 @@ def test_curve_bound_events_are_events_on_an_unknown_tested_with_the_others_at_o
     kappa_zero = Event("BT", kind="BT", stop=True, unknown=3)
     (grouped,) = event_detectors((low, high, kappa_zero, Event("x", lambda u, lam: 1.0)), 4)
     assert isinstance(grouped, EventSet)
+
+
+def test_an_undefined_first_lyapunov_coefficient_repeats_the_last_value_so_no_gh_is_looked_for(monkeypatch):
+    """Next to a BT the rounded critical pair can be real (ω computed as 0) and l1 is NaN: the GH test
+    function repeats its last value there instead of handing the engine a NaN (issue 15, CSTR trial)."""
+    ev = TwoParameterEvaluator(dataclasses.replace(ex.brusselator_cell(), derivative=None))
+    system = HopfSystem(ev, on_curve(1.0), 1.0)
+    U = np.append(on_curve(1.0)[:-1], 1.0)
+    defined = system.lyapunov_test(U, 1.0)
+    assert defined == pytest.approx(brusselator_l1_exact(1.0), rel=1e-7)
+    monkeypatch.setattr(system, "_first_lyapunov", lambda pt: float("nan"))
+    U2 = np.append(on_curve(1.1)[:-1], 1.21)
+    assert system.lyapunov_test(U2, 1.1) == defined

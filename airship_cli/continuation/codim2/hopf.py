@@ -244,7 +244,7 @@ class HopfSystem(AugmentedSystem):
 
     def lyapunov_test(self, U: np.ndarray, p2: float) -> float:
         """First Lyapunov coefficient l1 (zero at a generalized Hopf point). Where κ ≤ 0 (past a
-        BT, where the segment ends) and where A is singular it repeats the last value, so no GH
+        BT, where the segment ends), where A is singular and where l1 is undefined (NaN) it repeats the last value, so no GH
         is looked for there; a sign change through the pole of l1 at a ZH is dropped later.
         Exact with the problem's derivatives; else from the derivatives along the plane where the Jacobians are
         exact, from differences of F where they are differences themselves."""
@@ -257,6 +257,8 @@ class HopfSystem(AugmentedSystem):
                 pt.l1 = self._first_lyapunov(pt)
             except np.linalg.LinAlgError:  # A singular: a zero-Hopf point, where l1 has a pole
                 return self.last_l1
+        if not np.isfinite(pt.l1):  # undefined (the rounded pair is real next to a BT): no GH looked for
+            return self.last_l1
         self.last_l1 = pt.l1
         return pt.l1
 
