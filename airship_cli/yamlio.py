@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import copy
 import os
+import re
 import stat
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -110,12 +111,75 @@ def _record(node: yaml.Node, path: KeyPath, lines: dict[KeyPath, int]) -> None:
             _record(item, child, lines)
 
 
+# libyaml (in PyYAML's wheels) parses about ten times faster than the Python loader; absent, the Python one.
+_C_LOADER = getattr(yaml, "CSafeLoader", None)
+# Characters libyaml scans otherwise than PyYAML's Python scanner (a tab, '?' or '!' inside a plain scalar,
+# a tag, the Unicode line breaks, a byte order mark): a text with any of them is left to the Python loader,
+# whose messages these are ('?' and '!' only outside comments: a comment with no quote before it on its line).
+_PYTHON_ONLY = re.compile("[\t\r\x85\u2028\u2029\ufeff]")
+_PYTHON_ONLY_OUTSIDE_COMMENTS = re.compile("[?!]")
+_COMMENT = re.compile("^([^'\"\n#]*?)(?:(?<= )|^)#.*$", re.MULTILINE)
+
+
+def _libyaml_reads_alike(text: str) -> bool:
+    """Whether libyaml scans the text as the Python scanner does (see _PYTHON_ONLY)."""
+    if _PYTHON_ONLY.search(text) or yaml.reader.Reader.NON_PRINTABLE.search(text):
+        return False
+    return not _PYTHON_ONLY_OUTSIDE_COMMENTS.search(_COMMENT.sub(r"\1", text))
+
+
+def _within_limits(root: yaml.Node) -> bool:
+    """Whether a composed tree passes _LineLoader's checks: no alias (libyaml composes one as the same
+    node object reached twice), at most MAX_VALUES nodes, none nested deeper than MAX_DEPTH."""
+    seen: set[int] = set()
+    stack = [(root, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if id(node) in seen or depth > MAX_DEPTH or len(seen) >= MAX_VALUES:
+            return False
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            stack.extend((child, depth + 1) for pair in node.value for child in pair)
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((child, depth + 1) for child in node.value)
+    return True
+
+
+def _fast_composed(text: str) -> tuple[Any, yaml.Node | None] | None:
+    """(loader, node tree) composed by libyaml when the text passes every check of the Python loader;
+    None when libyaml is absent or the text is refused (a syntax error, a character the Python reader
+    refuses, an alias, a limit): the Python loader then decides, with its message, line and column."""
+    if _C_LOADER is None or not _libyaml_reads_alike(text):
+        return None
+    loader = _C_LOADER(text)
+    try:
+        node = loader.get_single_node()
+        if node is None or _within_limits(node):
+            return loader, node
+    except yaml.YAMLError:
+        pass
+    loader.dispose()
+    return None
+
+
+def _composed(text: str) -> tuple[Any, yaml.Node | None]:
+    """(loader, node tree) of the text: libyaml's, or the Python loader's (which raises on bad input)."""
+    fast = _fast_composed(text)
+    if fast is not None:
+        return fast
+    loader = _LineLoader(text)
+    try:
+        return loader, loader.get_single_node()
+    except BaseException:
+        loader.dispose()
+        raise
+
+
 def parse_yaml(text: str, source: str, error_cls: type[InputError] = InputError) -> YamlDocument:
     """Parse YAML text into a :class:`YamlDocument`; syntax errors become ``error_cls``."""
     try:
-        loader = _LineLoader(text)
+        loader, node = _composed(text)
         try:
-            node = loader.get_single_node()
             twice = _duplicate_key(node) if node is not None else None
             if twice is not None:
                 key, first, again = twice
@@ -141,6 +205,39 @@ def parse_yaml(text: str, source: str, error_cls: type[InputError] = InputError)
     if node is not None:
         _record(node, (), lines)
     return YamlDocument(data=data, source=source, text=text, lines=lines)
+
+
+_C_DUMPER = getattr(yaml, "CSafeDumper", None)
+_PLAIN_TEXT = re.compile("[ -~]*")   # printable ASCII
+
+
+def _dumps_alike(data: Any) -> bool:
+    """Whether libyaml's emitter writes ``data`` as PyYAML's Python emitter does: keys non-empty strings,
+    strings printable ASCII (libyaml wraps long escaped strings elsewhere and writes an empty key
+    otherwise), values None, bool, int, float, str, lists and mappings."""
+    stack = [data]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, dict):
+            if not all(isinstance(k, str) and k and _PLAIN_TEXT.fullmatch(k) for k in item):
+                return False
+            stack.extend(item.values())
+        elif isinstance(item, list):
+            stack.extend(item)
+        elif isinstance(item, str):
+            if not _PLAIN_TEXT.fullmatch(item):
+                return False
+        elif item is not None and not isinstance(item, (bool, int, float)):
+            return False
+    return True
+
+
+def dump_yaml(data: Any) -> str:
+    """``yaml.safe_dump(data, sort_keys=False)``, the same text, by libyaml (about five times faster)
+    where it writes the same text."""
+    if _C_DUMPER is not None and _dumps_alike(data):
+        return yaml.dump(data, Dumper=_C_DUMPER, sort_keys=False)
+    return yaml.safe_dump(data, sort_keys=False)
 
 
 def line_column(text: str, position: int) -> tuple[int, int]:

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from airship_cli.model import gauss_legendre_400
+
 
 def lamb_factors(fineness: float) -> tuple[float, float, float]:
     """Lamb's added-mass factors (k1 axial, k2 transverse, k' rotational) of a prolate spheroid."""
@@ -59,8 +61,15 @@ class HullIntegrals:
 
 @functools.lru_cache(maxsize=8)
 def _gauss_legendre(points: int) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss–Legendre nodes and weights (costly to build: cached; the arrays are read-only)."""
-    nodes, weights = np.polynomial.legendre.leggauss(points)
+    """Gauss–Legendre nodes and weights (costly to build: cached; the arrays are read-only). The hull's
+    400 points come from a table, numpy's ``leggauss(400)`` to the bit, without its 400×400 eigenvalue
+    problem and the numpy.polynomial import (20 ms of each process that loads a vehicle)."""
+    if points == gauss_legendre_400.POINTS:
+        half_nodes, half_weights = np.array(gauss_legendre_400.NODES), np.array(gauss_legendre_400.WEIGHTS)
+        nodes = np.concatenate([-half_nodes[::-1], half_nodes])
+        weights = np.concatenate([half_weights[::-1], half_weights])
+    else:
+        nodes, weights = np.polynomial.legendre.leggauss(points)
     nodes.flags.writeable = False
     weights.flags.writeable = False
     return nodes, weights

@@ -9,7 +9,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from airship_cli.errors import VehicleError
 from airship_cli.model import geometry
@@ -17,7 +16,7 @@ from airship_cli.model.names import CONTROL_NAMES, CONTROLS, Control
 from airship_cli.model.params import AERO_DERIVATIVES, AERO_JONES_DELAURIER, Params
 from airship_cli.model.schema import Derivatives, VehicleFile
 from airship_cli.resources import shipped_vehicles, vehicles_dir
-from airship_cli.yamlio import YamlDocument, dotted, parse_yaml, read_input_text, validate_document
+from airship_cli.yamlio import YamlDocument, dotted, dump_yaml, parse_yaml, read_input_text, validate_document
 
 DEG = math.pi / 180.0
 
@@ -97,7 +96,7 @@ class Vehicle:
             node[parts[-1]] = value.item() if isinstance(value, np.generic) else value
         overrides = "\n".join(f"#   {k}: {v!r}" for k, v in values.items())
         text = (f"# {self.source} with overrides:\n{overrides}\n"
-                + _dump_yaml(data))
+                + dump_yaml(data))
         lines = self._doc.lines if self._doc is not None else {}
         doc = YamlDocument(data=data, source=f"{self.source} (with_values)", text=text, lines=lines)
         return build_vehicle(doc)
@@ -106,10 +105,6 @@ class Vehicle:
 _WITH_VALUES: dict[tuple, Vehicle] = {}   # vehicles built by with_values, by vehicle and overrides
 _LOADED: dict[tuple, Vehicle] = {}         # vehicles loaded from files, by path and exact text
 _WITH_VALUES_MAX = 32
-
-
-def _dump_yaml(data: dict) -> str:
-    return yaml.safe_dump(data, sort_keys=False)
 
 
 def load_vehicle(name_or_path: str | Path) -> Vehicle:
