@@ -14,7 +14,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from airship_cli.plotting import curves, style
-from airship_cli.plotting.framing import MIN_SPAN_RESOLUTIONS, RESOLUTION_SI
+from airship_cli.plotting.framing import MIN_SPAN_RESOLUTIONS, RESOLUTION_SI, resolution_span
 from airship_cli.plotting.panels import ordered_union, panel_figure
 from airship_cli.plotting.sources import Source, has
 
@@ -81,6 +81,14 @@ def _equal_ground_spans(ax3d, srcs: Sequence[Source]) -> None:
         set_lim(mid - half, mid + half)
 
 
+def _altitude_at_resolution(ax3d, profile, srcs: Sequence[Source]) -> None:
+    """A flight whose altitude varies less than the position resolution (a level flight: 1e-8 m of
+    rounding) is drawn on ten resolutions, in the profile (with its note) and on the 3-D path's height axis."""
+    if not resolution_span(profile, RESOLUTION_SI["m"], "m"):
+        return
+    ax3d.set_zlim(*profile.get_ylim())
+
+
 def trajectory_figure(srcs: Sequence[Source], title: str) -> Figure:
     fig = style.new_figure(TRAJECTORY_HEIGHT_IN)
     spec = fig.add_gridspec(2, 2, width_ratios=(1.15, 1.0))
@@ -91,9 +99,10 @@ def trajectory_figure(srcs: Sequence[Source], title: str) -> Figure:
         _draw_run((ax3d, track, profile), src, style.color(i))
     ax3d.set_xlabel(LABEL_NORTH)
     ax3d.set_ylabel(LABEL_EAST)
-    ax3d.set_zlabel(LABEL_ALTITUDE)
+    ax3d.set_zlabel(LABEL_ALTITUDE, labelpad=14)   # clear of tick labels as long as 21059.14
     ax3d.set_title("flight path")
     _equal_ground_spans(ax3d, srcs)
+    _altitude_at_resolution(ax3d, profile, srcs)
     ax3d.set_aspect("equalxy")
     ax3d.set_box_aspect(None, zoom=0.88)
     track.set_xlabel(LABEL_EAST)

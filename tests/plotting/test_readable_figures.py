@@ -262,3 +262,24 @@ def test_turn_envelope_legend_sits_below_the_x_labels(tmp_path):
         (legend,) = fig.legends
         top = legend.get_window_extent(renderer).y1
         assert all(top < ax.xaxis.label.get_window_extent(renderer).y0 for ax in fig.axes)
+
+
+def test_a_level_flights_altitude_noise_is_drawn_on_a_minimum_span_in_profile_and_3d_path():
+    run = _noisy_run()
+    states = run.states.copy()
+    states[:, 11] = -21059.096 + 1e-8 * np.sin(0.05 * run.time)      # z_E: level at 21 km, 1e-8 m noise
+    fig = default_figures(syn.simulation([replace(run, states=states)]))["trajectory"]
+    profile = next(ax for ax in fig.axes if ax.get_title().startswith("altitude profile"))
+    lo, hi = profile.get_ylim()
+    assert hi - lo == pytest.approx(MIN_SPAN_RESOLUTIONS * 1e-2, rel=1e-6)          # ten times 1 cm
+    assert 0.5 * (lo + hi) == pytest.approx(21059.096, abs=1e-6)
+    (note,) = [t for t in profile.texts if t.get_gid() == FLAT_NOTE_GID]
+    assert "below the resolution 0.01 m" in note.get_text()
+    ax3d = next(ax for ax in fig.axes if getattr(ax, "name", "") == "3d")
+    assert ax3d.get_zlim() == pytest.approx((lo, hi), rel=1e-12)
+
+
+def test_a_climbing_flights_altitude_keeps_its_scale():
+    fig = default_figures(syn.simulation([syn.helix_run()]))["trajectory"]
+    profile = next(ax for ax in fig.axes if ax.get_title().startswith("altitude profile"))
+    assert not [t for t in profile.texts if t.get_gid() == FLAT_NOTE_GID]
