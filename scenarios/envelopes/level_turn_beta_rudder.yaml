@@ -3,7 +3,7 @@
 # rudder), to answer "how much rudder does this envelope need, and what if the rudder had +-N deg?".
 # The shipped vehicle never saturates its rudder here (|rudder| peaks at 29.2 deg near beta = -32 deg; see
 # level_turn_beta.yaml): the rudder that holds beta hardly depends on the elevator (the lumped tail's C_n
-# at fixed beta does not depend on alpha or elevator), 27.48 to 27.71 deg along the beta = -25 deg branch,
+# at fixed beta does not depend on alpha or elevator), 27.48 to 27.72 deg along the beta = -25 deg branch,
 # so any travel in that band puts a rudder_min point on the branch for the curve to start from.
 # The rudder saturation curve is then almost a vertical line in (beta, elevator): beta -25.26 deg at
 # elevator 30 deg to -24.73 deg at V_max. Trims to its left need more rudder than +-27.6 deg, so the
