@@ -324,8 +324,9 @@ def _start(problem: Problem, u0, lam0: float, st: ContinuationSettings, directio
     if u.shape != (problem.n_unknowns,):
         raise ValueError(f"u0 has {u.size} values for {problem.n_unknowns} unknowns")
     if not st.parameter_min <= lam0 <= st.parameter_max:
-        raise ValueError(f"the start {problem.parameter_name} = {lam0:g} is outside "
-                         f"[{st.parameter_min:g}, {st.parameter_max:g}]")
+        show = problem.describe_parameter   # in the unit people read ("-25 deg"), not radians
+        raise ValueError(f"the start {problem.parameter_name} = {show(lam0)} is outside "
+                         f"[{show(st.parameter_min)}, {show(st.parameter_max)}]")
     ev = _evaluator(problem, st)
     X, _ = newton_fixed_parameter(ev, np.append(u, float(lam0)), st.newton_tol, st.start_max_iter)
     J = ev.jacobian(X)

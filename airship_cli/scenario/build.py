@@ -119,8 +119,14 @@ def _parameter(spec: ScenarioSpec, quantity: Quantity, kind: str, check: _Checke
         raise check.fail(("continuation", "range"), "expected two different bounds [min, max]")
     if not low <= cont.start <= high:
         raise check.fail(("continuation", "start"),
-                         f"start {cont.start} lies outside the range [{low}, {high}]")
+                         f"start {cont.start:g}{_label(quantity)} lies outside the range "
+                         f"[{low:g}, {high:g}]{_label(quantity)}")
     return Parameter(quantity, kind, cont.start * factor, low * factor, high * factor)
+
+
+def _label(quantity: Quantity) -> str:
+    """The unit people wrote a quantity in, as it follows a number (" deg"; nothing when dimensionless)."""
+    return "" if quantity.unit.label == "-" else f" {quantity.unit.label}"
 
 
 def _check_stop_at(scenario: Scenario, check: _Checker) -> Scenario:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from airship_cli.scenario.requests import claim_name, request_steps
 from airship_cli.scenario.scenario import Steps
-from airship_cli.units import allowed_keys, split_key
+from airship_cli.units import allowed_keys, display_unit, split_key
 
 SOURCE = re.compile(r"^(?:(?P<branch>[A-Za-z0-9_]+):)?(?:(?P<kind>LP|H)(?P<number>[1-9][0-9]*)?|SAT (?P<event>\S+))$")
 
@@ -61,6 +61,8 @@ def curve_requests(spec, parameter, check, names) -> tuple[CurveRequest, ...]:
         _check_parameter(spec, parameter, names, c.parameter, ("curves", i, "parameter"), check)
         if not c.range[0] != c.range[1]:
             raise check.fail(("curves", i, "range"), "expected two different values [from, to]")
+        if spec.model is None:
+            _check_start_in_range(spec, names, c.parameter, c.range, ("curves", i, "range"), check)
         source = canonical_source(c.from_)
         name = c.name or f"{source.split(':')[1].replace(' ', '_')}_{c.parameter}"
         claim_name(seen, name, "curves", i, "curve", check)
@@ -95,3 +97,37 @@ def _check_parameter(spec, parameter, names, key: str, path, check) -> None:
         spellings = ", ".join(k for name in allowed for k in allowed_keys(name, known[name]))
         raise check.fail(path, f"expected a fixed control, density, altitude or a constrained quantity other than "
                          f"the continuation parameter, with its unit (one of: {spellings}), got '{key}'")
+
+
+def _check_start_in_range(spec, names, key: str, bounds, path, check) -> None:
+    """Refuse a range that leaves out the value the curve starts from when the file gives that value
+    (a constraint's target, a fixed control, the density): the run could only skip the curve."""
+    known = _given_dimensions(names)
+    parsed = split_key(key, known)
+    start = _given_value(spec, known, parsed[0]) if parsed is not None else None
+    if start is None:
+        return
+    name, unit = parsed
+    low, high = sorted(v * unit.to_si for v in bounds)
+    if not low <= start <= high:
+        shown = display_unit(known[name])
+        label = "" if shown.label == "-" else f" {shown.label}"
+        raise check.fail(path, f"{name} = {start / shown.to_si:g}{label}, where the curve starts (given in this "
+                         f"file), is outside [{low / shown.to_si:g}, {high / shown.to_si:g}]{label}; expected a "
+                         "range [from, to] that contains it")
+
+
+def _given_dimensions(names) -> dict[str, str]:
+    return {**names.states, **names.outputs, **names.controls, "density": "density"}
+
+
+def _given_value(spec, known: dict[str, str], name: str) -> float | None:
+    """The SI value of quantity ``name`` the file sets (constraints, condition.controls, the density)."""
+    given = {**spec.condition.controls, **spec.constraints}
+    if spec.condition.density_kgpm3 is not None:
+        given["density_kgpm3"] = spec.condition.density_kgpm3
+    for key, value in given.items():
+        parsed = split_key(key, known)
+        if parsed is not None and parsed[0] == name:
+            return float(value) * parsed[1].to_si
+    return None

@@ -24,6 +24,7 @@ from airship_cli.results import read_result
 from airship_cli.scenario import scenario_from_text
 from airship_cli.simulation.scenario_cache import cached_scenario
 from airship_cli.simulation.spec import BranchSource, Pick, ScheduleRef, TrimRef, Where
+from airship_cli.units import DisplayText
 
 _CACHE: dict[tuple, object] = {}
 ORBIT_SAMPLES = 256   # phases of a stored cycle a flight from it is measured against (0.4 % of a period apart)
@@ -230,11 +231,12 @@ def _at_parameter(src: _Source, value: float, occurrence: int, where: Where):
         value = min(max(value, float(p.min())), float(p.max()))
     hits = crossings(p, value)
     if len(hits) <= occurrence:
-        text = f"{branch.parameter_name} = {value:.6g} ({branch.parameter_unit})"
+        shown = DisplayText(branch.parameter_unit)   # degrees with their unit, as the user wrote the pick
+        text = f"{branch.parameter_name} = {shown(value)}"
         if hits:
             raise _fail(where, f"the branch passes {text} {len(hits)} time(s) only; index {occurrence} asks for "
                         f"passage {occurrence + 1}")
-        raise _fail(where, f"{text} is not on the branch (it spans {p.min():.6g} .. {p.max():.6g})")
+        raise _fail(where, f"{text} is not on the branch (it spans {shown(p.min())} .. {shown(p.max())})")
     i, w = hits[occurrence]
     u0 = branch_unknowns(mp, branch.states[i], branch.controls[i])
     if w == 0.0:

@@ -117,6 +117,35 @@ def test_a_constraint_outside_the_model_domain_is_refused_at_validation(held, ke
     assert gamma.key == "constraints.gamma_deg" and "|gamma| < 90 deg" in gamma.message
 
 
+def test_a_start_outside_the_range_is_reported_in_the_unit_the_user_wrote():
+    # regression (user trial): "start 45.0 lies outside the range [-2.0, 30.0]" gave no unit
+    err = error_of(LEVEL.replace("start: 1.3", "start: 45.0"))
+    assert err.key == "continuation.start"
+    assert "start 45 deg lies outside the range [-2, 25] deg" in err.message, err.message
+    dimensionless = LEVEL.replace("parameter: elevator_deg\n  start: 1.3\n  range: [-2.0, 25.0]",
+                                  "parameter: throttle\n  start: 1.5\n  range: [0.0, 1.0]")
+    dimensionless = dimensionless.replace("free: [throttle, rudder, aileron]", "free: [elevator, rudder, aileron]")
+    assert dimensionless != LEVEL
+    assert "start 1.5 lies outside the range [0, 1]" in error_of(dimensionless).message
+
+
+@pytest.mark.parametrize("curve, words", [
+    ("{from: H, parameter: beta_deg, range: [-5.0, 5.0]}", "beta = -25 deg, where the curve starts"),
+    ("{from: H, parameter: beta_rad, range: [0.1, -0.1]}", "beta = -25 deg, where the curve starts"),
+    ("{from: H, parameter: tilt_deg, range: [5.0, 10.0]}", "tilt = 0 deg, where the curve starts"),
+    ("{from: H, parameter: density_kgpm3, range: [0.1, 0.4]}", "density = 0.075 kg/m^3, where"),
+])
+def test_a_curve_range_without_its_known_start_is_refused_at_validation(curve, words):
+    # regression (user trial): warned "the start beta_target = -0.436332 is outside [-0.0872665, 0.0872665]"
+    # after the whole run and exited 0
+    err = error_of(LEVEL + f"curves:\n  - {curve}\n")
+    assert err.key == "curves[0].range" and err.line == 13, err
+    assert words in err.message and "expected a range [from, to] that contains it" in err.message, err.message
+    if "beta_deg" in curve:
+        assert "is outside [-5, 5] deg" in err.message
+    load(LEVEL + "curves:\n  - {from: H, parameter: beta_deg, range: [-35.0, -25.0]}\n")   # the start at an end
+
+
 def test_a_constraint_just_inside_the_model_domain_is_accepted():
     s = load(LEVEL.replace("gamma_deg: 0.0", "gamma_deg: -89.9").replace("beta_deg: -25.0", "beta_deg: 89.9"))
     values = {c.quantity.name: c.value for c in s.constraints}

@@ -103,7 +103,7 @@ def test_a_pick_at_a_stored_branch_point_counts_that_passage_once():
     monotone = _fake_source([0.0, 1.0, 2.0, 3.0])
     u, lam = _at_parameter(monotone, 1.0, 0, where)
     assert lam == 1.0 and u[0] == 1.0                       # the stored point itself
-    with pytest.raises(ScenarioError, match="passes elevator = 1 .* 1 time"):
+    with pytest.raises(ScenarioError, match="passes elevator = 57.2958 deg 1 time"):
         _at_parameter(monotone, 1.0, 1, where)
     folded = _fake_source([0.0, 1.0, 2.0, 1.0, 0.0])         # passes 1.0 twice, at points 1 and 3
     assert [_at_parameter(folded, 1.0, k, where)[0][0] for k in (0, 1)] == [1.0, 3.0]
@@ -112,3 +112,15 @@ def test_a_pick_at_a_stored_branch_point_counts_that_passage_once():
         _at_parameter(folded, 1.0, 2, where)
     with pytest.raises(ScenarioError, match="not on the branch"):
         _at_parameter(folded, 5.0, 0, where)
+
+
+def test_a_pick_off_the_branch_names_its_parameter_in_degrees_with_the_unit():
+    # regression (user trial): "elevator = 0.785398 (rad) is not on the branch (it spans 0.040594 .. 0.523599)"
+    from airship_cli.simulation.spec import Where
+    from airship_cli.simulation.trims import _at_parameter
+
+    where = Where("t.yaml", "initial.trim", 4)
+    source = _fake_source(np.radians([2.5, 10.0, 30.0]))
+    with pytest.raises(ScenarioError) as info:
+        _at_parameter(source, np.radians(45.0), 0, where)
+    assert "elevator = 45 deg is not on the branch (it spans 2.5 deg .. 30 deg)" in str(info.value)
