@@ -18,7 +18,7 @@ from matplotlib.lines import Line2D
 from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.plotting import style
 from airship_cli.plotting.curves import fitting_legend
-from airship_cli.plotting.palette import distinct_colours, distinct_markers
+from airship_cli.plotting.palette import distinct_colours, distinct_markers, limit_style
 from airship_cli.plotting.sweep_series import key_axis_label, key_values, sweep_series
 
 TURN_RATE_FLOOR = 1e-6   # rad/s: a sweep with no |ψ̇| above this anywhere does not turn
@@ -69,9 +69,12 @@ def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figur
     [ax] = style.grid(fig, 1, 1)
     groups = sweep_series(summary, np.ones(x_si.shape, dtype=bool))
     series = sorted(_series(summary).items())
-    # every kind and limit its own colour and marker (two SAT limits share the kind's in the table)
-    colours = distinct_colours([style.point_style(kind)[1] if rank == 0 else None for (kind, _, rank), _ in series])
-    markers = distinct_markers([style.point_style(kind)[0] for (kind, _, _), _ in series])
+    # every kind and limit its own colour and marker (two SAT limits share the kind's in the table: a limit
+    # has its own look, the same in every figure)
+    looks = [_look(kind, name) for (kind, name, _), _ in series]
+    colours = distinct_colours([look[1] if rank == 0 else None for look, ((_, _, rank), _) in zip(looks, series,
+                                                                                                 strict=True)])
+    markers = distinct_markers([look[0] for look in looks])
     handles = []
     for g, (_, rows) in enumerate(groups):
         members = set(rows.tolist())
@@ -102,6 +105,11 @@ def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figur
     else:
         ax.text(0.5, 0.5, "no special points in any task", transform=ax.transAxes, ha="center", va="center")
     return fig
+
+
+def _look(kind: str, name: str) -> tuple[str, str]:
+    """(marker, colour) a series prefers: a saturation its limit's own, another kind the table's."""
+    return limit_style(name) if kind == "SAT" else style.point_style(kind)
 
 
 def _what(kind: str, name: str, rank: int) -> str:

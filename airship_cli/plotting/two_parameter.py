@@ -22,6 +22,7 @@ from airship_cli.errors import AirshipError
 from airship_cli.maneuver.curves import scenario_of
 from airship_cli.plotting.box_place import place_box
 from airship_cli.plotting.envelope_region import Region, edge_outputs, stable_feasible_region
+from airship_cli.plotting.palette import limit_style
 from airship_cli.plotting.style import LINE_WIDTH, axis_label, color, display_values, new_figure, symbol
 from airship_cli.plotting.sweep_overlay import SweepLocus, sweep_locus
 
@@ -49,22 +50,23 @@ def curves_figure(curves: list, branches: dict, title: str, region: Region | Non
     x_name, y_name = (shown_name(n) for n in first.parameter_names[::-1])
     fig.suptitle(f"{title}: curves in ({symbol(x_name, symbols)}, {symbol(y_name, symbols)})")
     others = 0
-    crossings = _crossing_markers(curves)
+    crossings = _crossing_looks(curves)
     for curve in curves:
-        tint = KIND_COLORS.get(curve.kind)
+        tint = _curve_colour(curve)
         if tint is None:
             tint, others = color(4 + others), others + 1  # not the green of the stable feasible band
         _draw_curve(ax, curve, tint, crossings)
-    for name, mark in crossings.items():   # one legend entry per limit crossed
-        ax.plot([], [], mark, mfc="none", mec="black", ms=6, mew=1.3, label=f"crosses the limit {name}")
+    for name, (mark, tint) in crossings.items():   # one legend entry per limit crossed
+        ax.plot([], [], mark, mfc="none", mec=tint, ms=6, mew=1.3, label=f"crosses the limit {name}")
     _source_branch(ax, branches.get("main"), first)
     if region is not None:
         _shade(ax, region, first)
     box = _write_turns(ax, turns, first) if turns else None
     for locus in loci:
         what = locus.kind if locus.kind != "SAT" else locus.name
+        mark, tint = limit_style(locus.name) if locus.kind == "SAT" else ("x" if locus.kind == "H" else "+", "black")
         ax.plot(display_values(locus.p2, first.parameter_units[1]), display_values(locus.p1, first.parameter_units[0]),
-                "x" if locus.kind == "H" else "+", color="black", ms=9, mew=1.6, zorder=6,
+                mark, color=tint, mfc="none" if locus.kind == "SAT" else tint, ms=9, mew=1.6, zorder=6,
                 label=f"sweep: {what} of each run")
     ax.set_xlabel(axis_label(x_name, first.parameter_units[1], symbols))
     ax.set_ylabel(axis_label(y_name, first.parameter_units[0], symbols))
@@ -80,9 +82,6 @@ def shown_name(name: str) -> str:
     return name.removesuffix("_target")
 
 
-CROSSING_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "<", ">")
-
-
 def _crossing_name(curve, point) -> str | None:
     """The limit a curve's point crosses: a SAT point's own; a Hopf point on a SAT curve is where the
     Hopf curve crosses that curve's limit."""
@@ -93,18 +92,26 @@ def _crossing_name(curve, point) -> str | None:
     return None
 
 
-def _crossing_markers(curves) -> dict[str, str]:
-    """Limit name -> marker, in order of appearance, for every limit crossed on the curves."""
-    names = []
+def _crossing_looks(curves) -> dict[str, tuple[str, str]]:
+    """Limit name -> its (marker, colour), in order of appearance, for every limit crossed on the curves:
+    the limit's own look (:func:`.palette.limit_style`), whichever other curves the figure shows."""
+    looks: dict[str, tuple[str, str]] = {}
     for curve in curves:
         for p in curve.special_points:
             name = _crossing_name(curve, p)
-            if name is not None and name not in names:
-                names.append(name)
-    return {name: CROSSING_MARKERS[i % len(CROSSING_MARKERS)] for i, name in enumerate(names)}
+            if name is not None and name not in looks:
+                looks[name] = limit_style(name)
+    return looks
 
 
-def _draw_curve(ax, curve, tint: str, crossings: dict[str, str]) -> None:
+def _curve_colour(curve) -> str | None:
+    """A Hopf or fold curve's kind colour, a saturation curve its limit's; None for another curve."""
+    if curve.kind.startswith("SAT-"):
+        return limit_style(curve.kind.removeprefix("SAT-"))[1]
+    return KIND_COLORS.get(curve.kind)
+
+
+def _draw_curve(ax, curve, tint: str, crossings: dict[str, tuple[str, str]]) -> None:
     x = display_values(curve.parameters[:, 1], curve.parameter_units[1])
     y = display_values(curve.parameters[:, 0], curve.parameter_units[0])
     named = False   # the legend names the curve at its first solid stretch (it may start neutral-saddle)
@@ -121,7 +128,8 @@ def _draw_curve(ax, curve, tint: str, crossings: dict[str, str]) -> None:
             ax.plot(px, py, row.marker, color=row.color, ms=10, zorder=5)
             ax.annotate(p.kind, (px, py), textcoords="offset points", xytext=(6, 6), fontsize=9)
         elif _crossing_name(curve, p) is not None:  # a limit crossed (the Hopf pair on a SAT curve): a corner
-            ax.plot(px, py, crossings[_crossing_name(curve, p)], mfc="none", mec="black", ms=6, mew=1.3, zorder=4)
+            mark, look = crossings[_crossing_name(curve, p)]
+            ax.plot(px, py, mark, mfc="none", mec=look, ms=6, mew=1.3, zorder=4)
 
 
 def _source_branch(ax, branch, curve) -> None:

@@ -12,6 +12,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from matplotlib.colors import to_hex
 
 from airship_cli import api
 from airship_cli.plotting import quantity_figure
@@ -172,3 +173,49 @@ def test_two_key_sweep_special_points_draw_one_locus_per_value_of_the_second_key
                                    rtol=1e-12)
     texts = [t.get_text() for legend in fig.legends for t in legend.get_texts()]
     assert "ζ = 0 deg" in texts and "ζ = 10 deg" in texts
+
+
+def _curve_look(fig, curve_name):
+    """(colour of the curve's line, {limit: (marker, edge colour)} of its legend's crossings) of a figure."""
+    ax = fig.axes[0]
+    entry = {t.get_text(): h for t, h in zip(ax.get_legend().get_texts(), ax.get_legend().legend_handles,
+                                              strict=True)}
+    line = next(h for text, h in entry.items() if text.startswith(f"{curve_name} ("))
+    crossings = {text.removeprefix("crosses the limit "): (h.get_marker(), to_hex(h.get_markeredgecolor()))
+                 for text, h in entry.items() if text.startswith("crosses the limit ")}
+    return to_hex(line.get_color()), crossings, entry
+
+
+def test_a_limit_keeps_its_colour_and_marker_whichever_other_curves_a_figure_shows():
+    # regression (user trial): throttle_max was orange squares in level_turn_beta and brown triangles in
+    # level_turn_beta_rudder (looks taken in order of appearance)
+    from airship_cli.plotting.palette import limit_style
+    from airship_cli.plotting.sweep_overlay import SweepLocus
+
+    result = level_turn_envelope()
+    curves = list(result.curves.values())
+    throttle = next(c for c in curves if c.kind == "SAT-throttle_max")
+    alone = curves_figure([throttle], result.branches, "t")
+    reordered = curves_figure(curves[::-1], result.branches, "t")
+    marker, colour = limit_style("throttle_max")
+    for fig in (alone, reordered):
+        line, crossings, _ = _curve_look(fig, throttle.name)
+        assert line == to_hex(colour)
+        assert crossings["throttle_max"] == (marker, to_hex(colour))
+    full = _curve_look(reordered, throttle.name)[1]
+    assert len(set(full.values())) == len(full) >= 3          # every limit crossed its own look
+    # a sweep's limit points: each its limit's look, not one black "+" for all
+    loci = tuple(SweepLocus("SAT", n, np.array([-0.3]), np.array([0.1])) for n in ("V_max", "throttle_max"))
+    with_sweep = curves_figure([throttle], result.branches, "t", loci=loci)
+    entry = _curve_look(with_sweep, throttle.name)[2]
+    for name in ("V_max", "throttle_max"):
+        handle = entry[f"sweep: {name} of each run"]
+        assert (handle.get_marker(), to_hex(handle.get_color())) == (limit_style(name)[0], to_hex(limit_style(name)[1]))
+
+
+def test_limit_styles_are_fixed_by_the_name_and_distinct_for_the_known_limits():
+    from airship_cli.plotting.palette import _KNOWN_LIMITS, limit_style
+
+    looks = [limit_style(n) for n in _KNOWN_LIMITS]
+    assert len(set(looks)) == len(looks)
+    assert limit_style("rudder_min")[1] == limit_style("rudder_max")[1]  # one colour per quantity
