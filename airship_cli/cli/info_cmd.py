@@ -28,6 +28,6 @@ def info(
     if verbose:
         typer.echo(f"installed in {Path(__file__).resolve().parents[1]}")
     path, why = describe()
-    typer.echo(f"kernels: {path} ({why})")
+    typer.echo(f"kernels: {path} — {why}")   # a dash: a reason may hold parentheses of its own
     typer.echo("vehicles: " + (", ".join(shipped_vehicles()) or "(none)"))
     typer.echo(f"scenarios (in {scenarios_dir()}): " + (", ".join(shipped_scenarios()) or "(none)"))

@@ -262,7 +262,7 @@ class _Builder:
         for criterion, label, *_ in _CRITERIA:
             if value.strip().lower() in (criterion, label):
                 return label
-        known = ", ".join(f"'{c[1]}'" for c in _CRITERIA)
+        known = ", ".join(f"'{label}'" for label in dict.fromkeys(c[1] for c in _CRITERIA))   # each label once
         raise self.fail(path, f"unknown designed point '{value}'; expected one of: {known}")
 
     def parameter_pick(self, path: KeyPath, values: dict, pname: str, dim: str) -> Pick:

@@ -79,12 +79,13 @@ def _info(mode: str) -> str:
 def test_info_says_jit_and_why_when_told_so():
     line = _info("jit")
     assert line.startswith(("kernels: JIT cached", "kernels: JIT cold", "kernels: JIT partly cached"))
-    assert line.endswith("(AIRSHIP_KERNELS=jit)")
+    assert line.endswith(" — AIRSHIP_KERNELS=jit")
 
 
 @pytest.mark.skipif(loader.selection().module is None, reason="no ahead-of-time kernels for these sources")
-def test_info_says_aot_when_the_module_matches_the_sources():
-    assert _info("auto") == f"kernels: AOT (built from these sources ({loader.module_name(keys.source_key())}))"
+def test_info_says_aot_when_the_module_matches_the_sources_without_nested_parentheses():
+    # regression (user trial): "kernels: AOT (built from these sources (_aot_...))"
+    assert _info("auto") == f"kernels: AOT — built from these sources ({loader.module_name(keys.source_key())})"
 
 
 def test_exact_gives_the_variant_itself_in_aot_mode_and_the_dispatcher_in_jit_mode():

@@ -82,6 +82,14 @@ def test_bad_files_name_the_key_and_line(old, new, key, words):
     assert key.split(".")[-1].split("[")[0] in line or key.endswith("]") or key.startswith("phases[")
 
 
+def test_an_unknown_designed_point_lists_each_designed_point_once():
+    # regression (user trial): "expected one of: 'minimum energy', 'minimum energy', 'minimum time', ..."
+    with pytest.raises(ScenarioError) as info:
+        load(BASE.replace("pick: {designed: tightest turn}", "pick: {designed: tightest turns}"))
+    listed = info.value.message.split("expected one of: ")[1].split(", ")
+    assert listed == ["'minimum energy'", "'minimum time'", "'tightest turn'", "'fastest turn'"]
+
+
 def test_an_unknown_end_condition_lists_time_s_and_suggests_the_closest_key():
     with pytest.raises(ScenarioError) as info:
         load(BASE.replace("until: {time_s: 500}", "until: {time: 500}"))
