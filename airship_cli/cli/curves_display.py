@@ -83,7 +83,15 @@ def curve_summary_line(curve) -> str:
     notes = f", {neutral} neutral-saddle points" if neutral else ""
     ranges.extend(_turns(curve))
     return (f"curve {curve.name} ({curve.kind}) from {source_text(curve)}: {len(curve)} points{notes}, "
-            f"{'; '.join(ranges)}; {'; '.join(points) or 'no special points'}; stop: {curve.stop_reason}")
+            f"{'; '.join(ranges)}; {'; '.join(points) or 'no special points'}; stop: {curve_stop_text(curve)}")
+
+
+def curve_stop_text(curve) -> str:
+    """The stop reasons of a curve's halves with every event named (``elevator_max, V_max``, not
+    ``event, event``): the events' names are in the run's message, in the halves' order."""
+    events = iter(re.findall(r"stopped at event '([^']+)'", curve.message or ""))
+    return ", ".join(next(events, reason) if reason.lower() == "event" else reason
+                     for reason in str(curve.stop_reason).split(", "))
 
 
 def _turns(curve) -> list[str]:

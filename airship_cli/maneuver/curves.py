@@ -323,7 +323,7 @@ def _saturation_curve(mp, second, problem: TwoParameterProblem, point, u0, st, l
     engine = Problem(residual=residual, n_unknowns=N + 1, n_states=problem.n_states, batched=problem.batched,
                      unknown_names=(*problem.unknown_names, problem.parameter_names[0]),
                      parameter_name=second.name, unknown_scales=tuple(scales[:N + 1]),
-                     parameter_scale=float(scales[N + 1]))
+                     parameter_scale=float(scales[N + 1]), parameter_text=DisplayText(second.unit))
     others = tuple(_curve_event(e, N) for e in mp.events if e.kind == "SAT" and e.name != point.name)
     p1 = mp.scenario.parameter
     others += tuple(bound_events(N, (p1.minimum, p1.maximum), problem.parameter_names[0]))

@@ -29,6 +29,14 @@ class StepSpec(_Strict):
     max: float = Field(gt=0)
 
 
+def two_values(value, expected: str):
+    """A list given for a pair ``[a, b]`` with another count of values: say what was expected (pydantic's
+    own message names the missing item, ``range[1]: required key is missing``)."""
+    if isinstance(value, list | tuple) and len(value) != 2:
+        raise ValueError(f"expected {expected}, got {len(value)} value{'' if len(value) == 1 else 's'}")
+    return value
+
+
 class ContinuationSpec(_Strict):
     """Which parameter is swept, from where, how far and how finely."""
 
@@ -43,6 +51,11 @@ class ContinuationSpec(_Strict):
     stop_at: list[str] = []   # limit events that end the branch, e.g. V_max
     switch_branches: StrictBool = False   # also continue the other branch through every BP found
     max_wall_s: float = Field(default=1800.0, gt=0, le=1e7)   # wall-clock budget of each branch (s)
+
+    @field_validator("range", mode="before")
+    @classmethod
+    def _bounds(cls, value):
+        return two_values(value, "two bounds [min, max]")
 
     @field_validator("detect")
     @classmethod
@@ -140,6 +153,11 @@ class CurveSpec(_Strict):
     name: str | None = Field(default=None, pattern=r"^[A-Za-z0-9_.\-]+$")
     max_points: int = Field(default=400, ge=2, le=100_000)
     step: StepSpec | None = None          # pseudo-arclength steps (SI); default: the continuation's
+
+    @field_validator("range", mode="before")
+    @classmethod
+    def _ends(cls, value):
+        return two_values(value, "[from, to]: the second parameter's two ends")
 
 
 class ScenarioSpec(_Strict):

@@ -54,6 +54,28 @@ def test_curve_summary_prints_the_source_points_parameter_in_degrees():
     assert source_text(_curve("H at mu = 2.5")) == "H at mu = 2.5"    # a generic model's parameter: no unit
 
 
+def test_a_curve_stopped_by_events_names_them_in_its_summary():
+    # regression (user trial): SAT curves said "stop: event, event" while H curves named parameter_min/max
+    both = replace(_curve("H at elevator = 0.0884 rad"), stop_reason="event, event",
+                   message="down: stopped at event 'elevator_max'; 10 points, 1 BOUND; "
+                           "up: stopped at event 'V_max'; 141 points, 2 SAT, 1 H")
+    assert curve_summary_line(both).endswith("; stop: elevator_max, V_max")
+    mixed = replace(both, stop_reason="parameter_min, event",
+                    message="down: reached parameter_min = -35 deg; 17 points; up: stopped at event 'V_max'; 3 points")
+    assert curve_summary_line(mixed).endswith("; stop: parameter_min, V_max")
+    assert curve_summary_line(replace(both, message="")).endswith("; stop: event, event")   # no names: as stored
+
+
+def test_a_saturation_curve_reports_the_parameter_bound_it_reached_in_degrees():
+    # regression (user trial): "reached parameter_min = -0.610865" (radians) on the V_max curve
+    from airship_cli import api
+
+    result = api.run_continuation(api.load_scenario(ROOT / "scenarios" / "envelopes" / "level_turn_beta.yaml"))
+    vmax = result.curves["vmax_beta"]
+    assert vmax.kind == "SAT-V_max" and vmax.stop_reason == "parameter_min, parameter_max"
+    assert "reached parameter_min = -35 deg" in vmax.message and "reached parameter_max = -5 deg" in vmax.message
+
+
 def test_piped_tables_are_never_cut_at_a_fixed_width():
     console = out_console()
     assert not console.is_terminal   # pytest captures the output: a pipe

@@ -146,6 +146,20 @@ def test_a_curve_range_without_its_known_start_is_refused_at_validation(curve, w
     load(LEVEL + "curves:\n  - {from: H, parameter: beta_deg, range: [-35.0, -25.0]}\n")   # the start at an end
 
 
+@pytest.mark.parametrize("old, new, key, words", [
+    ("range: [-2.0, 25.0]", "range: [-2.0]", "continuation.range", "expected two bounds [min, max], got 1 value"),
+    ("range: [-2.0, 25.0]", "range: [-2.0, 5.0, 25.0]", "continuation.range", "got 3 values"),
+    ("free: [throttle, rudder, aileron]\n",
+     "free: [throttle, rudder, aileron]\ncurves:\n  - {from: H, parameter: beta_deg, range: [-35.0]}\n",
+     "curves[0].range", "expected [from, to]"),
+])
+def test_a_range_without_two_values_says_what_was_expected(old, new, key, words):
+    # regression (user trial): "'curves[0].range[1]': required key is missing"
+    err = error_of(LEVEL.replace(old, new))
+    assert err.key == key and words in err.message and "required key" not in err.message, err
+    assert err.line is not None
+
+
 def test_a_constraint_just_inside_the_model_domain_is_accepted():
     s = load(LEVEL.replace("gamma_deg: 0.0", "gamma_deg: -89.9").replace("beta_deg: -25.0", "beta_deg: 89.9"))
     values = {c.quantity.name: c.value for c in s.constraints}
