@@ -19,8 +19,18 @@ two segments, the branch's line and a uniform grid, so that between two columns 
 straight segment and the walls do not cross (a trapezoidal decomposition); cells are the gaps between
 walls in each strip, joined across columns where they overlap. A wall that ends inside the plane, on no
 other wall and not at the plane's edge (a curve stopped by ``max_points``), would let two sides of it
-join around its end: there the column is cut from its end to the next walls above and below, so what
-lies beyond the end is left to itself (undecided unless the branch passes there). Pure data (SI).
+join around its end, and its unfollowed continuation may cross the other walls beyond it: there the
+whole column is cut, so what lies beyond the end's p2 is left to itself (undecided unless the branch
+passes there).
+
+Two curves that cross in the projection need not meet in state space: on different sheets (the Hopf
+curve at one airspeed, the V_max curve at another) the cells on either side of the crossing's p2 are
+not the same sheets' cells, and a verdict carried across would be a guess (issue 15, trial: the
+straight-level Hopf and V_max curves in thrust tilt). A crossing is trusted only where the curves record
+it (a special point of a meeting kind, ``MEETINGS``, on either curve within ``NEAR`` of the crossing, as
+the Hopf curve records a SAT point where it meets a saturation curve); at every other crossing the whole
+column is cut: nothing joins across it, so the far side is undecided unless the branch passes there
+(conservative: also cells far from the crossing stay apart). Pure data (SI).
 """
 
 from __future__ import annotations
@@ -35,6 +45,9 @@ GRID = 400   # uniform columns across the plane (beside the vertices and crossin
 # curve that ends on another (located to ~1e-9) or two that cross within rounding of a column leave no
 # opening between the cells they separate.
 OPENING = 1e-6
+# The special points by which a curve records that it meets another curve there (GH is the curve's own).
+MEETINGS = frozenset({"SAT", "H", "LP", "BT", "ZH", "HH", "CP", "BOUND"})
+NEAR = 1e-2   # a recorded meeting this close (fraction of the plane's width and height) is the crossing
 
 
 @dataclass(frozen=True)
@@ -182,6 +195,41 @@ def _crossings(seg: Segments, columns: np.ndarray, strips: list[list[int]]) -> l
     return out
 
 
+def _records_meeting(curve, p2: float, p1: float, span: tuple[float, float]) -> bool:
+    """Whether ``curve`` records a meeting (a ``MEETINGS`` point) within ``NEAR`` of the plane's width and
+    height (``span``) of (p2, p1): the polylines' crossing is off the located point by their chord errors,
+    more where the curves meet tangentially (a Hopf curve leaving a fold curve at BT)."""
+    return any(p.kind in MEETINGS and abs(p.parameters[1] - p2) <= NEAR * span[0]
+               and abs(p.parameters[0] - p1) <= NEAR * span[1] for p in curve.special_points)
+
+
+def _swapped(before: dict, after: dict) -> list[tuple[int, int]]:
+    """The segment pairs (of ``before``) whose walls' order swaps from ``before`` to ``after``: both dicts map
+    (wall, row at the column) to a segment, in order from below."""
+    rank = {key: r for r, key in enumerate(after)}
+    common = [key for key in before if key in rank]
+    return [(before[lower], before[upper]) for i, lower in enumerate(common) for upper in common[i + 1:]
+            if rank[upper] < rank[lower]]
+
+
+def _unrecorded(curves, ws: list[Wall], seg: Segments, cells: Cells) -> list[int]:
+    """The columns at which two walls cross (their order swaps from the strip before to the one after:
+    every crossing is a column) and neither curve records a meeting there: crossings in projection only,
+    as far as the curves tell."""
+    span = (cells.columns[-1] - cells.columns[0], cells.box[1] - cells.box[0])
+    out = []
+    for k in range(1, len(cells.order)):
+        p2 = float(cells.columns[k])
+        before, after = ({(int(seg.wall[s]), round(seg.row_at(int(s), p2), 6)): int(s) for s in cells.order[m]}
+                         for m in (k - 1, k))
+        for pair in _swapped(before, after):
+            p1 = float(seg.at(np.array([pair[0]]), p2)[0])
+            if not any(_records_meeting(curves[ws[seg.wall[u]].curve], p2, p1, span) for u in pair):
+                out.append(k)
+                break
+    return out
+
+
 class _Union:
     def __init__(self) -> None:
         self.parent: list[int] = []
@@ -210,7 +258,9 @@ def _open_length(lo: float, hi: float, blocked: list[tuple[float, float]]) -> fl
 
 def _dangling_cuts(ws: list[Wall], seg: Segments, columns: np.ndarray, box: tuple[float, float],
                    tol2: float, tol1: float) -> dict[int, list[tuple[float, float]]]:
-    """Per column, the p1 intervals cut at the ends of walls that end inside the plane on no other wall."""
+    """Per column, the p1 intervals cut at the ends of walls that end inside the plane on no other wall: the
+    whole column (the curve goes on past its end, unfollowed, and may cross the other walls there, in the
+    projection only as well: nothing is carried across its end's p2)."""
     cuts: dict[int, list[tuple[float, float]]] = {}
     for k, w in enumerate(ws):
         for p2, p1 in ((w.p2[0], w.p1[0]), (w.p2[-1], w.p1[-1])):
@@ -220,10 +270,8 @@ def _dangling_cuts(ws: list[Wall], seg: Segments, columns: np.ndarray, box: tupl
             values = seg.at(near, float(p2)) if near.size else np.empty(0)
             if values.size and np.min(np.abs(values - p1)) <= tol1:
                 continue
-            below = values[values < p1].max(initial=box[0])
-            above = values[values > p1].min(initial=box[1])
             j = int(np.argmin(np.abs(columns - p2)))
-            cuts.setdefault(j, []).append((float(below), float(above)))
+            cuts.setdefault(j, []).append((float(box[0]), float(box[1])))
     return cuts
 
 
@@ -248,6 +296,8 @@ def decompose(curves, lo2: float, hi2: float, box: tuple[float, float], extra=()
         order.append(s)
         cell.append(np.array([union.new() for _ in range(s.size + 1)]))
     result = Cells(columns, box, seg, order, cell)
+    for k in _unrecorded(curves, ws, seg, result):
+        cuts.setdefault(k, []).append((float(box[0]), float(box[1])))
     for k in range(1, len(strips)):
         _join_across(result, union, k, cuts.get(k, []), eps)
     result.cell = [np.array([union.find(int(c)) for c in gaps]) for gaps in cell]

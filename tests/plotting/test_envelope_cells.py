@@ -13,7 +13,7 @@ from scipy.optimize import brentq
 
 from airship_cli import api
 from airship_cli.plotting.envelope_region import stable_feasible_region
-from airship_cli.plotting.two_parameter import curve_figures
+from airship_cli.plotting.two_parameter import _limits, curve_figures
 
 B0, BETA = 14.0, 2.0
 CSTR = """\
@@ -115,20 +115,20 @@ def _share(cstr):
     _CACHE["region"] = cstr[2]
 
 
-def test_cstr_cell_between_the_hopf_and_the_upper_fold_past_their_crossing_is_undecided(cstr):
-    """At B = 17 the Hopf curve lies below the upper fold: the cell between them meets the B = 14 line
-    nowhere, so no branch point decides it: not shaded, drawn as undecided. Below and above it the cells
-    reached from the branch's stable trims are shaded (the lower sheet; past the Hopf point)."""
+def test_cstr_past_the_crossing_in_projection_of_the_hopf_and_the_upper_fold_is_undecided(cstr):
+    """The Hopf curve (on the upper sheet, past the lower fold) and the upper fold (the lower sheet's end)
+    cross near B = 15.5 in the plane only: they are different equilibria and neither curve records a
+    meeting there. No verdict of the B = 14 line is carried across it: at B = 17 nothing is shaded and
+    the whole column, also the cell between the Hopf curve and the upper fold, is undecided (left of the
+    crossing, at B = 14.5 and 15, the region is unchanged: the test above)."""
     _, _, region = cstr
     exact = cstr_points(17.0)
     assert exact["hopf"] < exact["fold_upper"]
-    (low, high) = region.interval_at(17.0)
-    assert low[1] == pytest.approx(exact["hopf"], abs=CHORD_TOL)
-    assert high[0] == pytest.approx(exact["fold_upper"], abs=CHORD_TOL)
-    middle = 0.5 * (exact["hopf"] + exact["fold_upper"])
+    assert region.interval_at(17.0) == []
     covered = [(float(np.interp(17.0, region.p2, lo)), float(np.interp(17.0, region.p2, hi)))
                for lo, hi in region.undecided]
-    assert any(a < middle < b for a, b in covered)
+    for d in (0.01, 0.5 * (exact["hopf"] + exact["fold_upper"]), 0.25):
+        assert any(a < d < b for a, b in covered)
 
 
 def test_cstr_figure_names_the_hopf_curve_and_the_rule_of_the_shading(cstr):
@@ -210,3 +210,114 @@ def test_two_stable_sheets_over_one_cell_shade_it_once():
     for p2 in (0.0, 0.25, 0.7, 1.0):
         assert region.interval_at(p2) == [pytest.approx((0.0, 1.0), abs=1e-12)]
     assert not any(np.any(np.isfinite(lo)) for lo, _ in region.undecided)
+
+
+@dataclass
+class Meeting:
+    kind: str
+    index: int
+    parameters: tuple[float, float]   # (p1, p2)
+
+
+def _crossing_lines(records: tuple = (), hopf_span: tuple[float, float] = (-1.0, 1.0)):
+    """A Hopf line p1 = 0.3 − 0.2 p2 and a V_max saturation line p1 = 0.3 − 0.6 p2 on p2 in [−1, 1]: they
+    cross at p2 = 0 (row 10 of both); the branch at p2 = 0.5 is stable above the Hopf line (p1 > 0.2) and
+    feasible above the saturation line (p1 > 0)."""
+    hopf = Line("h", "H", 0.3, -0.2, hopf_span, special_points=records)
+    sat = Line("v", "SAT-V_max", 0.3, -0.6, (-1.0, 1.0))
+    p1 = np.linspace(-0.5, 1.0, 151)
+    return stable_feasible_region([hopf, sat], Branch(p1, p1 > 0.2, p1 > 0.0), 0.5)
+
+
+def _undecided_at(region, p2: float) -> list[tuple[float, float]]:
+    return [(float(np.interp(p2, region.p2, lo)), float(np.interp(p2, region.p2, hi)))
+            for lo, hi in region.undecided if math.isfinite(float(np.interp(p2, region.p2, lo)))]
+
+
+def test_cells_are_not_joined_across_a_crossing_in_projection_that_no_curve_records():
+    """Right of the crossing the branch decides: stable feasible above the Hopf line. Left of it (p2 < 0)
+    the lines cross in the plane only (nothing recorded): no verdict is carried there, the whole column
+    at p2 = −0.5 is undecided, not shaded above the saturation line (the trial's sl_tilt inversion)."""
+    region = _crossing_lines()
+    assert region.interval_at(0.5) == [pytest.approx((0.2, 1.0), abs=1e-12)]
+    assert region.interval_at(-0.5) == []
+    undecided = _undecided_at(region, -0.5)
+    for p1 in (-0.4, 0.5, 0.9):   # below both lines, between them, above both
+        assert any(a < p1 < b for a, b in undecided)
+
+
+def test_nothing_is_carried_past_the_end_of_a_curve_stopped_before_a_crossing_in_projection():
+    """The same lines with the Hopf line stopped at p2 = 0.2 (as by max_points), before the crossing: its
+    continuation would cross the saturation line unseen. Nothing joins across its end's p2, also not the
+    cell below the saturation line (infeasible at p2 = 0.5): at p2 = −0.5 the whole column is undecided,
+    neither shaded nor left blank as decided."""
+    region = _crossing_lines(hopf_span=(0.2, 1.0))
+    assert region.interval_at(0.5) == [pytest.approx((0.2, 1.0), abs=1e-12)]
+    assert region.interval_at(-0.5) == []
+    undecided = _undecided_at(region, -0.5)
+    for p1 in (-0.4, 0.5, 0.9):
+        assert any(a < p1 < b for a, b in undecided)
+
+
+def test_a_crossing_the_curves_record_still_joins_the_cells():
+    """The same lines with the crossing recorded on the Hopf line (a SAT point at its row 10, p2 = 0): a
+    corner of the envelope; the cell above both lines is joined across it and shaded at p2 = −0.5 above
+    the saturation line (p1 > 0.6)."""
+    region = _crossing_lines((Meeting("SAT", 10, (0.3, 0.0)),))
+    assert region.interval_at(-0.5) == [pytest.approx((0.6, 1.0), abs=1e-12)]
+
+
+SL_TILT = """\
+name: sl_tilt
+vehicle: stratospheric_gertler
+condition:
+  density_kgpm3: 0.075
+  controls: {tilt_deg: TILT}
+  vehicle: {propulsion.mode: thrust, propulsion.max_thrust_N: 6000.0}
+continuation:
+  parameter: elevator_deg
+  start: 1.3145
+  range: [-2.0, 25.0]
+  direction: both
+  step: {initial: 0.01, min: 1.0e-7, max: 0.1}
+  max_points: 400
+constraints: {gamma_deg: 0.0, beta_deg: 0.0, phi_deg: 0.0}
+free: [throttle, rudder, aileron]
+"""
+SL_TILT_CURVES = """\
+curves:
+  - {from: H, parameter: tilt_deg, range: [-30.0, 60.0], name: hopf_tilt}
+  - {from: SAT V_max, parameter: tilt_deg, range: [-30.0, 60.0], name: vmax_tilt}
+"""
+
+
+def _run(tmp_path, name: str, text: str):
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(text)
+    return api.run_continuation(api.load_scenario(path))
+
+
+def test_straight_level_tilt_envelope_is_undecided_past_the_hopf_and_vmax_crossing_in_projection(tmp_path):
+    """The new user's sl_tilt: the level Hopf (V ≈ 17.4 m/s) and V_max (25 m/s) curves in thrust tilt cross
+    in the plane near tilt −5.2° only. The region decided by the tilt = 0 branch (stable feasible above its
+    Hopf point) is not carried past it: at tilt −10° nothing is shaded (it was: elevator above V_max,
+    where the one-parameter branch at tilt −10° is infeasible, and no trims exist above 1.533°), and the
+    branch's own stable feasible part there (elevator −2° to its Hopf point) is undecided, not blank."""
+    result = _run(tmp_path, "sl_tilt", SL_TILT.replace("TILT", "0.0") + SL_TILT_CURVES)
+    curves = list(result.curves.values())
+    region = stable_feasible_region(curves, result.branches["main"], 0.0, _limits(result))
+    hopf0 = next(p.parameter for p in result.branches["main"].special_points if p.kind == "H")
+    top = max(float(np.max(result.branches["main"].parameter)), *(float(np.max(c.parameters[:, 0])) for c in curves))
+    assert region.interval_at(0.0) == [(pytest.approx(hopf0, abs=2e-4), pytest.approx(top, abs=1e-12))]
+
+    one = _run(tmp_path, "sl_tilt_m10", SL_TILT.replace("TILT", "-10.0")).branches["main"]
+    ok = np.asarray(one.stable, dtype=bool) & np.asarray(one.feasible, dtype=bool)
+    hopf, vmax = (next(p.parameter for p in one.special_points if p.kind == k) for k in ("H", "SAT"))
+    assert math.degrees(hopf) == pytest.approx(1.1654, abs=1e-3)
+    assert math.degrees(vmax) == pytest.approx(1.4299, abs=1e-3)
+    assert float(np.max(one.parameter[ok])) == pytest.approx(hopf, abs=1e-6)   # stable feasible: [−2°, H]
+    tilt = math.radians(-10.0)
+    assert region.interval_at(tilt) == []
+    undecided = _undecided_at(region, tilt)
+    for elevator_deg in (0.0, 1.3, 2.0):   # stable feasible, unstable feasible, no trim (one-parameter run)
+        assert any(a < math.radians(elevator_deg) < b for a, b in undecided)
