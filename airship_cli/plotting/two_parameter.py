@@ -60,7 +60,7 @@ def curves_figure(curves: list, branches: dict, title: str, region: Region | Non
         ax.plot([], [], mark, mfc="none", mec=tint, ms=6, mew=1.3, label=f"crosses the limit {name}")
     _source_branch(ax, branches.get("main"), first)
     if region is not None:
-        _shade(ax, region, first)
+        _shade(ax, region, first, branches.get("main"))
     box = _write_turns(ax, turns, first) if turns else None
     for locus in loci:
         what = locus.kind if locus.kind != "SAT" else locus.name
@@ -148,7 +148,7 @@ def _source_branch(ax, branch, curve) -> None:
 
 
 SHADES = (  # (region layers, legend, style): what the envelope's shading says
-    (lambda r: r.stretches, "stable and feasible (envelope): at least one stable feasible trim",
+    (lambda r: r.stretches, "stable{at} and feasible (envelope): at least one stable feasible trim",
      {"color": STABLE_FEASIBLE_COLOR, "alpha": 0.18}),
     (lambda r: r.unresolved, "undecided: an edge breaks a limit that has no curve here",
      {"facecolor": "none", "edgecolor": STABLE_FEASIBLE_COLOR, "hatch": "//", "alpha": 0.35}),
@@ -157,9 +157,14 @@ SHADES = (  # (region layers, legend, style): what the envelope's shading says
 )
 
 
-def _shade(ax, region: Region, curve) -> None:
+# an airship's stability is the paper's, of the 8 states at fixed density: the altitude mode is not in it
+FIXED_DENSITY = " (at fixed ρ: no altitude mode)"
+
+
+def _shade(ax, region: Region, curve, branch=None) -> None:
     """The region's layers: stable feasible filled, unresolved and undecided cells hatched, each named
-    once in the legend."""
+    once in the legend (the stability said at fixed ρ for an airship's branch with an altitude spectrum)."""
+    at = FIXED_DENSITY if branch is not None and branch.has_altitude_mode else ""
     x = display_values(region.p2, curve.parameter_units[1])
     for layers, label, style in SHADES:
         named = False
@@ -167,7 +172,7 @@ def _shade(ax, region: Region, curve) -> None:
             if np.any(np.isfinite(lo)):
                 ax.fill_between(x, display_values(lo, curve.parameter_units[0]),
                                 display_values(hi, curve.parameter_units[0]), where=np.isfinite(lo), lw=0,
-                                interpolate=False, label=None if named else label, **style)
+                                interpolate=False, label=None if named else label.format(at=at), **style)
                 named = True
 
 

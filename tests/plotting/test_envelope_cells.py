@@ -138,6 +138,7 @@ def test_cstr_figure_names_the_hopf_curve_and_the_rule_of_the_shading(cstr):
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert "h1_B (H)" in labels and "lp1_B (LP)" in labels
     assert any("at least one stable feasible trim" in t for t in labels)
+    assert not any("ρ" in t for t in labels)   # a generic model: no density, no altitude mode
     assert any(t.startswith("undecided: no branch point") for t in labels)
 
 
@@ -321,3 +322,13 @@ def test_straight_level_tilt_envelope_is_undecided_past_the_hopf_and_vmax_crossi
     undecided = _undecided_at(region, tilt)
     for elevator_deg in (0.0, 1.3, 2.0):   # stable feasible, unstable feasible, no trim (one-parameter run)
         assert any(a < math.radians(elevator_deg) < b for a, b in undecided)
+
+
+def test_airship_envelope_legend_says_the_stability_is_at_fixed_density(tmp_path):
+    """The envelope's stability is the paper's, of the 8 states at fixed ρ (the altitude mode is not in it;
+    in other scenarios many trims are unstable with it): the legend of the shading says so."""
+    result = _run(tmp_path, "sl_tilt", SL_TILT.replace("TILT", "0.0") + SL_TILT_CURVES)
+    assert result.branches["main"].has_altitude_mode
+    (fig,) = curve_figures(result, "sl_tilt").values()
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert "stable (at fixed ρ: no altitude mode) and feasible (envelope): at least one stable feasible trim" in labels
