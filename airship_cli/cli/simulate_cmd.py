@@ -104,12 +104,13 @@ def simulate_command(
     """Fly the scenario's phases in open loop (12-state model, ISA density); write HDF5 and a summary."""
     check_verbosity(verbose, quiet)
     from airship_cli.results.atomic import check_output
+
+    console = out_console()
+    if output is not None:  # refused before the flight's modules load and its trims are computed
+        check_output(output, overwrite)
     from airship_cli.results.hdf5_sim import write_simulation
     from airship_cli.simulation import load_simulation, run_simulation
 
-    console = out_console()
-    if output is not None:  # refused before the trims are computed, not after
-        check_output(output, overwrite)
     sim = load_simulation(scenario)
     target = output if output is not None else Path(f"{sim.name}.h5")
     check_output(target, overwrite)
