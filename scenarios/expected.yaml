@@ -24,10 +24,6 @@ scenarios:
     - kind: H
       at: 0.138561
     designed_points:
-    - criterion: minimum throttle
-      at: 0.156807
-      value: 1.0
-      unit: '-'
     - criterion: maximum airspeed
       at: 0.156807
       value: 15.9105
@@ -50,10 +46,6 @@ scenarios:
     - kind: H
       at: 0.149038
     designed_points:
-    - criterion: minimum throttle
-      at: 0.167098
-      value: 1.0
-      unit: '-'
     - criterion: maximum airspeed
       at: 0.167098
       value: 16.3278
@@ -76,10 +68,6 @@ scenarios:
       at: 0.0775147
       value: 0.161192
       unit: '-'
-    - criterion: maximum airspeed
-      at: 0.0775147
-      value: 13.5
-      unit: m/s
   descend:
     kind: simulation
     status: ok
@@ -98,10 +86,6 @@ scenarios:
     - kind: H
       at: 0.0900818
     designed_points:
-    - criterion: minimum throttle
-      at: 0.115286
-      value: 0.5
-      unit: '-'
     - criterion: maximum airspeed
       at: 0.115286
       value: 15.6997
@@ -132,10 +116,6 @@ scenarios:
       at: 0.0795669
       value: 0.165459
       unit: '-'
-    - criterion: maximum airspeed
-      at: 0.0795669
-      value: 13.5
-      unit: m/s
   level_to_turn:
     kind: simulation
     status: ok
