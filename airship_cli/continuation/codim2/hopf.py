@@ -244,8 +244,8 @@ class HopfSystem(AugmentedSystem):
 
     def lyapunov_test(self, U: np.ndarray, p2: float) -> float:
         """First Lyapunov coefficient l1 (zero at a generalized Hopf point). Where κ ≤ 0 (past a
-        BT, where the segment ends), where A is singular and where l1 is undefined (NaN) it repeats the last value, so no GH
-        is looked for there; a sign change through the pole of l1 at a ZH is dropped later.
+        BT, where the segment ends), where A is singular and where l1 is undefined (NaN) it repeats the
+        last value, so no GH is looked for there; a sign change through the pole of l1 at a ZH is dropped later.
         Exact with the problem's derivatives; else from the derivatives along the plane where the Jacobians are
         exact, from differences of F where they are differences themselves."""
         kappa = float(U[-1])
