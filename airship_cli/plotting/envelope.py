@@ -54,7 +54,7 @@ def envelope_figure(summary: Any, title: str) -> Figure:
             ax.plot(x, best, "o-", color=style.color(i), label=f"_envelope stable feasible trims {text}")
         ax.set_xlabel(key_axis_label(keys[0], x_unit))
         ax.set_ylabel(f"{label}: |{style.symbol(name)}| [{style.unit_label(unit)}]")
-    fig.suptitle(f"{title}: turn envelope against {keys[0]}")
+    fig.suptitle(f"{title}: turn envelope against {style.symbol(swept_name(keys[0]))}")   # β, not constraints.beta_deg
     if len(series) == 1:
         handles = [axes[0].lines[1], axes[0].lines[0]]
     else:   # the line styles in black here, the colours name the further keys' values in the panels

@@ -283,3 +283,17 @@ def test_a_climbing_flights_altitude_keeps_its_scale():
     fig = default_figures(syn.simulation([syn.helix_run()]))["trajectory"]
     profile = next(ax for ax in fig.axes if ax.get_title().startswith("altitude profile"))
     assert not [t for t in profile.texts if t.get_gid() == FLAT_NOTE_GID]
+
+
+def test_turn_envelope_title_names_the_swept_quantity_by_its_symbol_not_its_key():
+    betas = np.radians([-30.0, 0.0, 30.0])
+    rates = np.array([0.02, 1e-9, 0.02])
+    summary = SimpleNamespace(
+        attrs={"sweep_keys": np.array(["constraints.beta_deg"])},
+        tasks={"sweep_values": betas[:, None], "status": np.array(["ok"] * 3)},
+        units={"tasks/sweep_values": np.array(["rad"])},
+        envelope={"max_turn_rate": rates, "max_turn_rate_feasible": rates,
+                  "min_turn_radius": 12.0 / rates, "min_turn_radius_feasible": 12.0 / rates})
+    with plot_context():
+        title = envelope_figure(summary, "sweep")._suptitle.get_text()
+    assert title == "sweep: turn envelope against β"
