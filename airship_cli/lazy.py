@@ -1,13 +1,17 @@
 """Lazy package exports (PEP 562): a package names what it exports and where it lives, and a name is
 imported on first use. ``airship --help`` and ``airship validate`` then load no solver, HDF5, Dask or
-plotting module they do not use."""
+plotting module they do not use. And :func:`extension_module`: one compiled module of a package whose
+``__init__`` would import far more than it (scipy's LAPACK, LSODA and Brent routines)."""
 
 from __future__ import annotations
 
 import importlib
+import importlib.machinery
+import importlib.util
 import sys
 import types
 from collections.abc import Callable
+from pathlib import Path
 
 
 def lazy_exports(package: str, where: dict[str, tuple[str, ...]]) -> tuple[Callable, Callable, list[str]]:
@@ -46,3 +50,27 @@ class _ExportingPackage(types.ModuleType):
                 and name in self.__dict__.get("_lazy_names", ())):
             return
         super().__setattr__(name, value)
+
+
+def extension_module(name: str) -> types.ModuleType | None:
+    """The compiled extension module ``name`` (``scipy.linalg._flapack``) loaded from its file in the
+    installed top-level package under its own name, without running the ``__init__`` of the packages
+    between (``scipy.linalg``'s imports all of scipy.linalg). A later import of ``name`` by the package
+    itself finds it in ``sys.modules``: the very same objects. None when there is no such file or it does
+    not load (the package's layout changed): the caller then imports the package's public module."""
+    if name in sys.modules:
+        return sys.modules[name]
+    top, *inner, leaf = name.split(".")
+    folder = Path(importlib.import_module(top).__file__).resolve().parent.joinpath(*inner)
+    path = next((folder / f"{leaf}{suffix}" for suffix in importlib.machinery.EXTENSION_SUFFIXES
+                 if (folder / f"{leaf}{suffix}").is_file()), None)
+    if path is None:
+        return None
+    try:
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+    except ImportError:
+        return None
+    sys.modules[name] = module
+    return module

@@ -11,39 +11,17 @@ scipy's layout change (no such file, or it does not load), :data:`lapack` is ``s
 
 from __future__ import annotations
 
-import importlib.machinery
-import importlib.util
 import sys
 import types
-from pathlib import Path
 
-import scipy
+from airship_cli.lazy import extension_module
 
 NAME = "scipy.linalg._flapack"
 
 
-def _extension() -> types.ModuleType | None:
-    """scipy's ``_flapack`` extension module loaded by its file, or None."""
-    if NAME in sys.modules:
-        return sys.modules[NAME]
-    folder = Path(scipy.__file__).resolve().parent / "linalg"
-    path = next((folder / f"_flapack{s}" for s in importlib.machinery.EXTENSION_SUFFIXES
-                 if (folder / f"_flapack{s}").is_file()), None)
-    if path is None:
-        return None
-    try:
-        spec = importlib.util.spec_from_file_location(NAME, path)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-    except ImportError:
-        return None
-    sys.modules[NAME] = module
-    return module
-
-
 def _routines() -> types.ModuleType:
     if "scipy.linalg" not in sys.modules:
-        module = _extension()
+        module = extension_module(NAME)
         if module is not None:
             return module
     from scipy.linalg import lapack as full  # scipy's layout changed: the package's public module

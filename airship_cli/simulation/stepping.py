@@ -12,21 +12,22 @@ phase's few other events (end conditions, wall clock, Ctrl-C) are Python calls. 
 right-hand side that is one compiled call (``rhs.compiled_rhs``), LSODA's C loop calls that kernel
 itself (no Python frame per evaluation), and the samples of a step without an event are taken from
 LSODA's Nordsieck array directly (the arithmetic of scipy's ``LsodaDenseOutput``, without building
-it).
+it). LSODA and ``brentq`` are scipy's on their compiled routines alone (``simulation/lsoda.py``: a flight
+imports neither scipy.integrate nor scipy.optimize, 0.25-0.35 s); another method loads scipy.integrate.
 """
 
 from __future__ import annotations
 
+import importlib
 from bisect import bisect_right
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import BDF, DOP853, LSODA, RK23, RK45, Radau
-from scipy.optimize import brentq
 
 from airship_cli.simulation.flight_kernels import bounds_step as _bounds_step
+from airship_cli.simulation.lsoda import LSODA, brentq
 
-METHODS = {"RK23": RK23, "RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
+METHODS = ("RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA")
 EPS = np.finfo(float).eps
 MESSAGES = {0: "The solver successfully reached the end of the integration interval.",
             1: "A termination event occurred."}
@@ -130,13 +131,23 @@ def _lsoda_samples(solver, times: np.ndarray) -> np.ndarray:
 _POWERS: dict[int, np.ndarray] = {}     # order -> the exponents 0 .. order as a column (LsodaDenseOutput.p)
 
 
+def solver_class(method: str) -> type:
+    """The solver ``method`` (one of :data:`METHODS`): LSODA on scipy's compiled routine alone
+    (``simulation/lsoda.py``), the others from ``scipy.integrate`` when a phase asks for one."""
+    if method == "LSODA":
+        return LSODA
+    if method not in METHODS:
+        raise KeyError(method)
+    return getattr(importlib.import_module("scipy.integrate"), method)
+
+
 def solve(fun, t_span, y0, *, method: str, t_eval: np.ndarray, rtol: float, atol: float, max_step: float,
           events=(), bounds: Bounds | None = None) -> Solution:
     """``solve_ivp(fun, t_span, y0, method, t_eval, events=events + bounds, rtol, atol, max_step)`` for
     terminal events only, forward in time (``t_eval`` sorted inside ``t_span``)."""
     t0, tf = map(float, t_span)
-    solver = METHODS[method](fun, t0, np.asarray(y0), tf, vectorized=False, rtol=rtol, atol=atol,
-                             max_step=max_step)
+    solver = solver_class(method)(fun, t0, np.asarray(y0), tf, vectorized=False, rtol=rtol, atol=atol,
+                                  max_step=max_step)
     direct = _lsoda_calls_kernel(solver, fun)
     nordsieck = isinstance(solver, LSODA)
     y0 = solver.y
