@@ -2,16 +2,7 @@
 
 __all__ = ["__version__"]
 
-
-def __getattr__(name: str) -> str:
-    """``__version__`` on first use: importlib.metadata costs ~0.05-0.1 s, which `airship --help` need not pay."""
-    if name != "__version__":
-        raise AttributeError(f"module 'airship_cli' has no attribute {name!r}")
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        found = version("airship_cli")
-    except PackageNotFoundError:  # running from a source tree that is not installed
-        found = "0.1.0"
-    globals()["__version__"] = found
-    return found
+# The one place of the version: pyproject.toml reads it from here ([tool.setuptools.dynamic]), so a
+# command that writes it into a result needs no importlib.metadata (its import and the search of every
+# installed distribution's metadata: 20-40 ms of a start).
+__version__ = "0.1.0"

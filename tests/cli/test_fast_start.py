@@ -12,6 +12,7 @@ import pytest
 
 from airship_cli.kernels import loader
 from airship_cli.resources import scenarios_dir
+from airship_cli.simulation import lsoda
 
 HEAVY = ("scipy.optimize", "dask", "distributed", "h5py", "matplotlib")
 PROBE = """
@@ -123,3 +124,62 @@ def test_continue_gives_the_same_bits_with_the_ahead_of_time_and_the_jit_kernels
     for name, value in aot.items():
         if np.asarray(value).dtype.kind in "fc":
             assert np.asarray(value).tobytes() == np.asarray(jit[name]).tobytes(), name
+
+
+def test_continue_imports_no_metadata_reader_optimizer_integrator_or_plotting(tmp_path):
+    """The version is a constant (no importlib.metadata), pydantic's plugin scan is skipped without its
+    loader's import, and a branch needs no scipy.optimize, scipy.integrate, Dask or matplotlib."""
+    probe = _loaded_after("continue", str(scenarios_dir() / "level_turn.yaml"), "-o", str(tmp_path / "out.h5"), "-q",
+                          also=("importlib.metadata", "scipy.integrate", "scipy.sparse", "scipy.special"))
+    assert probe["code"] == 0
+    assert set(probe["loaded"]) <= {"h5py", "scipy", "numba"}
+    assert "h5py" in probe["loaded"]
+
+
+@pytest.mark.skipif(not lsoda.COMPILED, reason="this scipy's LSODA is not the interface simulation/lsoda.py drives")
+def test_simulate_with_lsoda_imports_neither_scipy_integrate_nor_optimize(tmp_path):
+    """A flight's LSODA steps and event roots run on scipy's two compiled routines alone (simulation/lsoda.py):
+    none of scipy.integrate's or scipy.optimize's packages (their special functions, sparse matrices, array API)."""
+    probe = _loaded_after("simulate", str(scenarios_dir() / "ascend.yaml"), "-o", str(tmp_path / "out.h5"), "-q",
+                          also=("importlib.metadata", "scipy.integrate", "scipy.sparse", "scipy.special",
+                                "scipy.linalg", "scipy.fft"))
+    assert probe["code"] in (0, 1)
+    assert set(probe["loaded"]) <= {"h5py", "scipy", "numba"}
+
+
+def test_the_version_is_the_installed_distributions():
+    from importlib.metadata import version
+
+    import airship_cli
+
+    assert airship_cli.__version__ == version("airship_cli")
+
+
+GC_AND_PLUGINS = """
+import gc, json, sys
+before = gc.get_threshold()
+import airship_cli.cli
+from airship_cli.cli import START_GC_THRESHOLD
+from airship_cli.scenario import load_scenario
+load_scenario(sys.argv[1])                                 # builds pydantic's models
+print(json.dumps({"before": before, "after": gc.get_threshold(), "start": START_GC_THRESHOLD,
+                  "metadata": "importlib.metadata" in sys.modules}))
+"""
+
+
+def _start_settings(env: dict) -> dict:
+    out = subprocess.run([sys.executable, "-c", GC_AND_PLUGINS, str(scenarios_dir() / "level_turn.yaml")],
+                         capture_output=True, text=True, timeout=120, check=True,
+                         env={k: v for k, v in env.items() if v is not None})
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_the_cli_collects_young_garbage_less_often_and_skips_pydantics_plugin_loader():
+    found = _start_settings({**os.environ, "PYDANTIC_DISABLE_PLUGINS": None})
+    assert found["after"] == [found["start"], *found["before"][1:]] and found["start"] > found["before"][0]
+    assert found["metadata"] is False
+
+
+def test_a_users_pydantic_plugin_setting_gets_pydantics_own_loader():
+    found = _start_settings({**os.environ, "PYDANTIC_DISABLE_PLUGINS": "some_plugin"})
+    assert found["metadata"] is True            # pydantic's loader scanned the entry points itself
