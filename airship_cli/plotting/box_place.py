@@ -64,3 +64,44 @@ def place_box(fig, ax, text, legend=None) -> tuple[float, float]:
     text.set_ha(ha)
     text.set_va(va)
     return x, y
+
+
+LABEL_GID = "point-label"   # an annotation beside a point (a codimension-2 point, a corner's turn) to keep clear
+# (x, y) offsets in points from the labelled point, in order of preference: right-below (the old place) first
+OFFSETS = ((6, -12), (6, 6), (-6, 6), (-6, -12), (8, -3), (-8, -3), (0, 10), (0, -16))
+
+
+def _label_cost(ax, label, renderer, points: np.ndarray, taken: list) -> tuple[int, int]:
+    box = label.get_window_extent(renderer)
+    inside = ax.get_window_extent(renderer)
+    outside = int(box.x0 < inside.x0 or box.x1 > inside.x1 or box.y0 < inside.y0 or box.y1 > inside.y1)
+    return covered(box, points) + 1000 * outside + sum(1000 for other in taken if box.overlaps(other)), 0
+
+
+def place_labels(fig, ax) -> None:
+    """Move every annotation of ``ax`` marked ``LABEL_GID`` to the offset from its point (of ``OFFSETS``)
+    whose text covers the fewest vertices of the axes' lines, stays inside the axes and meets no label
+    placed before it."""
+    labels = [t for t in ax.texts if t.get_gid() == LABEL_GID]
+    if not labels:
+        return
+    fig.draw_without_rendering()
+    renderer = fig.canvas.get_renderer()
+    points = _vertices(ax)
+    taken: list = []
+    for label in labels:
+        best, best_cost = OFFSETS[0], None
+        for dx, dy in OFFSETS:
+            label.set_position((dx, dy))
+            label.set_ha("left" if dx >= 0 else "right")
+            label.set_va("bottom" if dy > 0 else "top" if dy < -6 else "center")
+            cost = _label_cost(ax, label, renderer, points, taken)
+            if best_cost is None or cost < best_cost:
+                best, best_cost = (dx, dy), cost
+            if cost == (0, 0):
+                break
+        dx, dy = best
+        label.set_position((dx, dy))
+        label.set_ha("left" if dx >= 0 else "right")
+        label.set_va("bottom" if dy > 0 else "top" if dy < -6 else "center")
+        taken.append(label.get_window_extent(renderer))

@@ -126,6 +126,16 @@ class Cells:
     seg: Segments
     order: list[np.ndarray]
     cell: list[np.ndarray]
+    ends: tuple[tuple[int, int], ...] = ()   # (column, curve) of every curve end that cuts its whole column
+
+    def extents(self) -> dict[int, tuple[int, int]]:
+        """Per component, the first and last column its gaps touch."""
+        out: dict[int, tuple[int, int]] = {}
+        for k, gaps in enumerate(self.cell):
+            for c in gaps.tolist():
+                lo, hi = out.get(c, (k, k + 1))
+                out[c] = (min(lo, k), max(hi, k + 1))
+        return out
 
     def bounds(self, k: int, side: int) -> tuple[np.ndarray, np.ndarray]:
         """(lower, upper) p1 of the gaps of strip k at its left (side 0) or right (side 1) column."""
@@ -256,15 +266,34 @@ def _open_length(lo: float, hi: float, blocked: list[tuple[float, float]]) -> fl
     return length
 
 
-def _dangling_cuts(ws: list[Wall], seg: Segments, columns: np.ndarray, box: tuple[float, float],
-                   tol2: float, tol1: float) -> dict[int, list[tuple[float, float]]]:
+# The stop reasons that end a curve where the plane ends for it (its range, a limit it stops at, a closed loop).
+COMPLETE_ENDS = frozenset({"parameter_min", "parameter_max", "event", "closed_branch"})
+
+
+def _stopped_short(curve, last: bool) -> bool:
+    """Whether the curve's first (or ``last``) row is an end where its computation gave up (``max_points``, a
+    minimum step …): its stop reasons are written first end, last end (``"parameter_min, max_points"``)."""
+    reasons = [part.strip() for part in str(getattr(curve, "stop_reason", "")).split(",")]
+    if len(reasons) != 2:
+        return False
+    return reasons[int(last)] not in COMPLETE_ENDS
+
+
+def _dangling_cuts(curves, ws: list[Wall], seg: Segments, columns: np.ndarray, box: tuple[float, float],
+                   tol2: float, tol1: float) -> tuple[dict[int, list[tuple[float, float]]], list[tuple[int, int]]]:
     """Per column, the p1 intervals cut at the ends of walls that end inside the plane on no other wall: the
     whole column (the curve goes on past its end, unfollowed, and may cross the other walls there, in the
-    projection only as well: nothing is carried across its end's p2)."""
+    projection only as well: nothing is carried across its end's p2); and those ends as (column, curve).
+    An end at the top or bottom of the plane is inside it when the curve stopped short there (the plane's
+    height is the curves' own: a curve stopped by ``max_points`` at its lowest point makes the bottom)."""
     cuts: dict[int, list[tuple[float, float]]] = {}
+    ends: list[tuple[int, int]] = []
     for k, w in enumerate(ws):
-        for p2, p1 in ((w.p2[0], w.p1[0]), (w.p2[-1], w.p1[-1])):
-            if min(p2 - columns[0], columns[-1] - p2) <= tol2 or min(p1 - box[0], box[1] - p1) <= tol1:
+        curve = curves[w.curve]
+        for p2, p1, row in ((w.p2[0], w.p1[0], w.rows[0]), (w.p2[-1], w.p1[-1], w.rows[-1])):
+            short = row in (0, len(curve) - 1) and _stopped_short(curve, row == len(curve) - 1 and row > 0)
+            if min(p2 - columns[0], columns[-1] - p2) <= tol2 or (min(p1 - box[0], box[1] - p1) <= tol1
+                                                                  and not short):
                 continue
             near = np.flatnonzero((seg.a2 <= p2 + tol2) & (seg.b2 >= p2 - tol2) & (seg.wall != k))
             values = seg.at(near, float(p2)) if near.size else np.empty(0)
@@ -272,7 +301,8 @@ def _dangling_cuts(ws: list[Wall], seg: Segments, columns: np.ndarray, box: tupl
                 continue
             j = int(np.argmin(np.abs(columns - p2)))
             cuts.setdefault(j, []).append((float(box[0]), float(box[1])))
-    return cuts
+            ends.append((j, w.curve))
+    return cuts, ends
 
 
 def decompose(curves, lo2: float, hi2: float, box: tuple[float, float], extra=()) -> Cells:
@@ -284,7 +314,11 @@ def decompose(curves, lo2: float, hi2: float, box: tuple[float, float], extra=()
     columns = _dedupe(np.concatenate([columns, _crossings(seg, columns, _spanning(seg, columns)[0])]), tol2)
     strips, cuts = _spanning(seg, columns)
     span1 = max(box[1] - box[0], 1e-300)
-    for j, blocked in _dangling_cuts(ws, seg, columns, box, tol2, 1e-3 * span1).items():
+    # an end on another wall: within a thousandth of the walls' own height (the plane's may be the branch's,
+    # many times theirs: δe to 25° over curves within 0.4 .. 0.9°)
+    walls_span = float(np.ptp(np.concatenate([seg.a1, seg.b1]))) if seg.a1.size else span1
+    dangling, ends = _dangling_cuts(curves, ws, seg, columns, box, tol2, 1e-3 * min(span1, max(walls_span, 1e-300)))
+    for j, blocked in dangling.items():
         cuts.setdefault(j, []).extend(blocked)
     eps = OPENING * span1
     union = _Union()
@@ -295,7 +329,7 @@ def decompose(curves, lo2: float, hi2: float, box: tuple[float, float], extra=()
         s = s[np.argsort(seg.at(s, mid), kind="stable")] if s.size else s
         order.append(s)
         cell.append(np.array([union.new() for _ in range(s.size + 1)]))
-    result = Cells(columns, box, seg, order, cell)
+    result = Cells(columns, box, seg, order, cell, tuple(ends))
     for k in _unrecorded(curves, ws, seg, result):
         cuts.setdefault(k, []).append((float(box[0]), float(box[1])))
     for k in range(1, len(strips)):

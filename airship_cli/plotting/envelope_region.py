@@ -41,6 +41,11 @@ class Region:
     edges: dict[str, Layer]
     unresolved: tuple[Layer, ...] = ()
     undecided: tuple[Layer, ...] = ()
+    not_computed: tuple[Layer, ...] = ()   # cells beyond where the branch or a curve stopped: left blank
+    beyond: tuple[str, ...] = ()           # what stopped there: "branch:<end>", "curve:<name>"
+    broken: tuple[str, ...] = ()           # the limits (throttle_max …) the unresolved cells' edges break
+    top: float = float("nan")              # the plane's p1 bottom and top (SI)
+    bottom: float = float("nan")
 
     @property
     def empty(self) -> bool:
@@ -175,12 +180,13 @@ def stable_feasible_region(curves: list, branch, p2_0: float, limits=(),
     located[[sp.index + 1 for sp in branch.special_points if 0 <= sp.index + 1 < parameter.size]] = True
     good = np.asarray(branch.stable, dtype=bool) & np.asarray(branch.feasible, dtype=bool)
     decided = labels(cells, p2_0, parameter, good, located)
+    outside = _not_computed(cells, decided, p2_0, branch, curves)
     decided_spans = _decided_spans(curves)
     flags = [_CurveFlags(curve_feasibility(c, limits), _column_feasibility(c, limits, decided_spans)) for c in curves]
     curve_of = np.array([w.curve for w in walls(curves)], dtype=int)
     grid = cells.columns
     p2_ok = _second_parameter_ok(curves, limits, grid)
-    layers, edges = _Layers(grid.size), {}
+    layers, edges, broken = _Layers(grid.size), {}, set()
     for j, p2 in enumerate(grid):
         k = min(j, len(cells.order) - 1)
         lower, upper = cells.bounds(k, 0 if k == j else 1)
@@ -191,16 +197,89 @@ def stable_feasible_region(curves: list, branch, p2_0: float, limits=(),
             c = int(cells.cell[k][g])
             below = int(cells.order[k][g - 1]) if g > 0 else -1
             above = int(cells.order[k][g]) if g < cells.order[k].size else -1
-            kind = _interval_kind(decided.get(c, NONE), p2_ok[j], _wall_flags(cells, below, p2, flags, curve_of),
-                                  _wall_flags(cells, above, p2, flags, curve_of))
+            low, high = _wall_flags(cells, below, p2, flags, curve_of), _wall_flags(cells, above, p2, flags, curve_of)
+            kind = _interval_kind(decided.get(c, NONE), p2_ok[j], low, high)
+            if kind == "undecided" and c in outside:
+                kind = "not_computed"
             if kind is None:
                 continue
+            if kind == "unresolved":
+                broken.update(_broken_limits(curves, limits, (low, high)))
             ordinal = seen.get((kind, c), 0)
             seen[(kind, c)] = ordinal + 1
             layers.add(kind, c, ordinal, j, lo, hi)
             if kind == GOOD:
                 _record_edges(edges, curves, grid.size, j, (lo, below), (hi, above), cells, p2, flags, curve_of)
-    return Region(grid, layers.of(GOOD), edges, layers.of("unresolved"), layers.of("undecided"))
+    return Region(grid, layers.of(GOOD), edges, layers.of("unresolved"), layers.of("undecided"),
+                  layers.of("not_computed"), tuple(dict.fromkeys(outside.values())), tuple(sorted(broken)),
+                  bottom=cells.box[0], top=cells.box[1])
+
+
+def _branch_end(branch, high: bool) -> str:
+    """The branch's end at its lowest (or ``high``-est) parameter: the located point there (``V_max``), else
+    ``""``."""
+    parameter = np.asarray(branch.parameter, dtype=float)
+    row = int(np.argmax(parameter) if high else np.argmin(parameter))
+    for sp in branch.special_points:
+        if abs(sp.index + 1 - row) <= 1 and getattr(sp, "name", ""):
+            return str(sp.name)
+    return ""
+
+
+def _not_computed(cells: Cells, decided: dict, p2_0: float, branch, curves) -> dict[int, str]:
+    """The cells no branch point decides that lie beyond where the computation stopped, with what stopped
+    (MATCONT's plane: what was not computed is blank, not "undecided"): a cell that the branch's own line
+    p2 = p2₀ meets past the branch's lowest or highest point (it ended there: a ``stop_at`` limit, its range,
+    ``max_points``), or a cell wholly past the end of a curve stopped inside the plane (on the far side of
+    that end's column from the branch)."""
+    out: dict[int, str] = {}
+    parameter = np.asarray(branch.parameter, dtype=float)
+    lo1, hi1 = float(np.min(parameter)), float(np.max(parameter))
+    tol = 1e-9 * max(cells.box[1] - cells.box[0], 1e-300)
+    j0 = int(np.argmin(np.abs(cells.columns - p2_0)))
+    k = min(j0, len(cells.order) - 1)
+    lower, upper = cells.bounds(k, 0 if k == j0 else 1)
+    for g, (lo, hi) in enumerate(zip(lower, upper, strict=True)):
+        c = int(cells.cell[k][g])
+        if decided.get(c, NONE) != NONE or not hi > lo:
+            continue
+        if lo < lo1 - tol:
+            out[c] = "branch:" + _branch_end(branch, high=False)
+        elif hi > hi1 + tol:
+            out[c] = "branch:" + _branch_end(branch, high=True)
+    extents = cells.extents()
+    for column, curve in cells.ends:
+        for c, (first, last) in extents.items():
+            if c in out or decided.get(c, NONE) != NONE:
+                continue
+            if (column <= j0 and last <= column) or (column >= j0 and first >= column):
+                why = [r.strip() for r in str(getattr(curves[curve], "stop_reason", "")).split(",")]
+                short = [r for r in why if r and r not in COMPLETE_ENDS]
+                out[c] = "curve:" + curves[curve].name + (f" ({', '.join(short)})" if short else "")
+    return out
+
+
+def _broken_limits(curves, limits, walls_at) -> list[str]:
+    """The limits (``throttle_max``, ``beta_min`` …) broken at the walls ``walls_at`` (wall flags: curve index,
+    fractional row), other than the curve's own saturation."""
+    out = []
+    for feasible, _, i, row in walls_at:
+        if i < 0 or feasible:
+            continue
+        curve = curves[i]
+        at = min(max(int(round(row)), 0), len(curve) - 1)
+        for limit in limits:
+            name = limit.quantity.name
+            if name == saturated_quantity(curve):
+                continue
+            for names, data in ((curve.state_names, curve.states), (curve.control_names, curve.controls),
+                                (curve.output_names, curve.outputs)):
+                if name in names:
+                    value = float(data[at, list(names).index(name)])
+                    if not bool(limit.holds(value)):
+                        out.append(f"{name}_{'max' if value > limit.upper else 'min'}")
+                    break
+    return out
 
 
 def _interval_kind(label: str, p2_ok: bool, lower, upper) -> str | None:

@@ -13,11 +13,12 @@ Plotting never computes results: these only read what the axes or the records al
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 import numpy as np
 
-from airship_cli.plotting.box_place import place_box
+from airship_cli.plotting.box_place import place_box, place_labels
 from airship_cli.plotting.style import display_values
 from airship_cli.plotting.sweep_overlay import sweep_locus
 
@@ -144,12 +145,68 @@ def frame_curve_figures(figures: Sequence, curves, sweeps: Sequence = ()) -> Non
     for fig, group in zip(figures, curve_groups(curves), strict=True):
         ax = fig.axes[0]
         frame_curves(ax, group, sweeps)
-        for box in [t for t in ax.texts if t.get_bbox_patch() is not None]:   # placed again in the new frame
-            place_box(fig, ax, box, ax.get_legend())
+        reframed(fig, ax)
+
+
+SHADE_GID = "envelope-shade"      # the envelope's fills (drawn by two_parameter._shade), found again here
+CROPPED_NOTE_GID = "cropped-shading-note"
+_LABEL = re.compile(r"^(?P<name>.*?) \[(?P<unit>[^\]]*)\]$")
+
+
+def _shade_span(ax) -> tuple[float, float] | None:
+    """(bottom, top) of the envelope's fills in data coordinates, None without any."""
+    ys = [path.vertices[:, 1] for c in ax.collections if c.get_gid() == SHADE_GID for path in c.get_paths()]
+    ys = [y[np.isfinite(y)] for y in ys]
+    ys = [y for y in ys if y.size]
+    if not ys:
+        return None
+    values = np.concatenate(ys)
+    return float(values.min()), float(values.max())
+
+
+def _value_text(ax, value: float) -> str:
+    match = _LABEL.match(ax.get_ylabel())
+    name, unit = (match["name"], f" {match['unit']}") if match else (ax.get_ylabel() or "y", "")
+    unit = "" if unit.strip() in ("-", "1") else unit
+    return f"{name} = {value:.4g}{unit}"
+
+
+def note_cropped_shading(ax) -> bool:
+    """Say, in the axes' title line (over no data), where the envelope's shading goes on beyond the frame's
+    top or bottom (the frame is the curves', the shading the branch's whole span); True if it does."""
+    for old in [t for t in ax.texts if t.get_gid() == CROPPED_NOTE_GID]:
+        old.remove()
+    span = _shade_span(ax)
+    if span is None:
+        return False
+    lo, hi = ax.get_ylim()
+    tol = 1e-6 * max(abs(hi - lo), 1e-300)
+    parts = []
+    if span[1] > max(lo, hi) + tol:
+        parts.append(f"above the frame up to {_value_text(ax, span[1])}")
+    if span[0] < min(lo, hi) - tol:
+        parts.append(f"below the frame down to {_value_text(ax, span[0])}")
+    if not parts:
+        return False
+    ax.text(1.0, 1.005, "the shading goes on " + " and ".join(parts), transform=ax.transAxes, ha="right",
+            va="bottom", fontsize=8, color="0.3", gid=CROPPED_NOTE_GID)
+    return True
+
+
+def reframed(fig, ax) -> None:
+    """After an axes' limits changed: its text boxes and point labels placed again where they cover no
+    line, and a note where the envelope's shading runs past the new frame."""
+    for box in [t for t in ax.texts if t.get_bbox_patch() is not None]:
+        place_box(fig, ax, box, ax.get_legend())
+    place_labels(fig, ax)
+    note_cropped_shading(ax)
 
 
 def apply_limits(figures: Sequence, xlim: tuple[float, float] | None, ylim: tuple[float, float] | None) -> None:
-    """The user's limits on every 2-D panel of ``figures`` (3-D axes keep theirs)."""
+    """The user's limits on every 2-D panel of ``figures`` (3-D axes keep theirs); their text boxes and
+    labels placed again in the new frame."""
+    if xlim is None and ylim is None:
+        return
     for fig in figures:
         for ax in fig.axes:
             if getattr(ax, "name", "") == "3d":
@@ -158,3 +215,4 @@ def apply_limits(figures: Sequence, xlim: tuple[float, float] | None, ylim: tupl
                 ax.set_xlim(*xlim)
             if ylim is not None:
                 ax.set_ylim(*ylim)
+            reframed(fig, ax)

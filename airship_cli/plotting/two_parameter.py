@@ -15,13 +15,16 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.patches import Patch
 
 from airship_cli.continuation.kinds import LEVEL_CURVE
 from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.errors import AirshipError
 from airship_cli.maneuver.curves import scenario_of
-from airship_cli.plotting.box_place import place_box
+from airship_cli.plotting.box_place import LABEL_GID, place_box, place_labels
+from airship_cli.plotting.curves import fitting_legend
 from airship_cli.plotting.envelope_region import Region, edge_outputs, stable_feasible_region
+from airship_cli.plotting.framing import SHADE_GID
 from airship_cli.plotting.palette import limit_style
 from airship_cli.plotting.style import LINE_WIDTH, axis_label, color, display_values, new_figure, symbol
 from airship_cli.plotting.sweep_overlay import SweepLocus, sweep_locus
@@ -70,10 +73,12 @@ def curves_figure(curves: list, branches: dict, title: str, region: Region | Non
                 label=f"sweep: {what} of each run")
     ax.set_xlabel(axis_label(x_name, first.parameter_units[1], symbols))
     ax.set_ylabel(axis_label(y_name, first.parameter_units[0], symbols))
-    legend = ax.legend(loc="best", fontsize=8)
+    handles = ax.get_legend_handles_labels()[0] + _blank_handles(region)
+    fitting_legend(fig, handles)   # below the axes: never over a curve or the shading
     ax.grid(True, alpha=0.3)
     if box is not None:
-        place_box(fig, ax, box, legend)
+        place_box(fig, ax, box)
+    place_labels(fig, ax)
     return fig
 
 
@@ -126,7 +131,7 @@ def _draw_curve(ax, curve, tint: str, crossings: dict[str, tuple[str, str]]) -> 
         row = kind_row(p.kind)
         if row.level == LEVEL_CURVE:   # a codimension-2 point: its marker from the table of kinds
             ax.plot(px, py, row.marker, color=row.color, ms=10, zorder=5)
-            ax.annotate(p.kind, (px, py), textcoords="offset points", xytext=(6, 6), fontsize=9)
+            ax.annotate(p.kind, (px, py), textcoords="offset points", xytext=(6, 6), fontsize=9, gid=LABEL_GID)
         elif _crossing_name(curve, p) is not None:  # a limit crossed (the Hopf pair on a SAT curve): a corner
             mark, look = crossings[_crossing_name(curve, p)]
             ax.plot(px, py, mark, mfc="none", mec=look, ms=6, mew=1.3, zorder=4)
@@ -150,11 +155,38 @@ def _source_branch(ax, branch, curve) -> None:
 SHADES = (  # (region layers, legend, style): what the envelope's shading says
     (lambda r: r.stretches, "stable{at} and feasible (envelope): at least one stable feasible trim",
      {"color": STABLE_FEASIBLE_COLOR, "alpha": 0.18}),
-    (lambda r: r.unresolved, "undecided: an edge breaks a limit that has no curve here",
+    (lambda r: r.unresolved, "undecided: stable, but an edge breaks {broken}, which no curve follows here{hint}",
      {"facecolor": "none", "edgecolor": STABLE_FEASIBLE_COLOR, "hatch": "//", "alpha": 0.35}),
     (lambda r: r.undecided, "undecided: no branch point in this cell of the curves",
      {"facecolor": "none", "edgecolor": "0.6", "hatch": "..", "alpha": 0.35}),
 )
+
+
+def _broken_text(region: Region) -> tuple[str, str]:
+    """(the limits the unresolved cells' edges break, the curves that would decide them) for the legend."""
+    if not region.broken:
+        return "a limit", ""
+    names = ", ".join(region.broken)
+    sources = ", ".join(f"SAT {n}" for n in region.broken)
+    return names, f" (a curve from {sources} decides it)"
+
+
+def _beyond_text(region: Region) -> str:
+    """What stopped where the plane was not computed: "the branch's end at V_max", "the end of hopf_density"."""
+    parts = []
+    for what in region.beyond:
+        kind, _, name = what.partition(":")
+        parts.append((f"the branch's end at {name}" if name else "the branch's end") if kind == "branch"
+                     else f"the end of {name}")
+    return ", ".join(dict.fromkeys(parts))
+
+
+def _blank_handles(region: Region | None) -> list:
+    """The legend entry of the blank cells beyond the computation (MATCONT's plane: not computed is blank)."""
+    if region is None or not any(np.any(np.isfinite(lo)) for lo, _ in region.not_computed):
+        return []
+    return [Patch(facecolor="white", edgecolor="0.75", lw=0.8,
+                  label=f"not computed (blank): beyond {_beyond_text(region)}")]
 
 
 # an airship's stability is the paper's, of the 8 states at fixed density: the altitude mode is not in it
@@ -165,6 +197,7 @@ def _shade(ax, region: Region, curve, branch=None) -> None:
     """The region's layers: stable feasible filled, unresolved and undecided cells hatched, each named
     once in the legend (the stability said at fixed ρ for an airship's branch with an altitude spectrum)."""
     at = FIXED_DENSITY if branch is not None and branch.has_altitude_mode else ""
+    broken, hint = _broken_text(region)
     x = display_values(region.p2, curve.parameter_units[1])
     for layers, label, style in SHADES:
         named = False
@@ -172,7 +205,8 @@ def _shade(ax, region: Region, curve, branch=None) -> None:
             if np.any(np.isfinite(lo)):
                 ax.fill_between(x, display_values(lo, curve.parameter_units[0]),
                                 display_values(hi, curve.parameter_units[0]), where=np.isfinite(lo), lw=0,
-                                interpolate=False, label=None if named else label.format(at=at), **style)
+                                interpolate=False, gid=SHADE_GID,
+                                label=None if named else label.format(at=at, broken=broken, hint=hint), **style)
                 named = True
 
 
@@ -188,7 +222,7 @@ def _write_turns(ax, turns: dict, curve):
         px = float(display_values(p2, curve.parameter_units[1]))
         py = float(display_values(p1, curve.parameter_units[0]))
         ax.annotate(_turn_text(rate, radius), (px, py), textcoords="offset points", xytext=(6, -12), fontsize=8,
-                    color="#2f4f2f")
+                    color="#2f4f2f", gid=LABEL_GID)
     lines = ["envelope edge: |turn rate|, turn radius"]
     for name, (rates, radii) in turns["edges"].items():
         lo, hi = float(display_values(np.nanmin(np.abs(rates)), "rad/s")), \

@@ -135,7 +135,7 @@ def test_cstr_figure_names_the_hopf_curve_and_the_rule_of_the_shading(cstr):
     """The Hopf curve starts on its neutral-saddle stretch (dotted): it is named at its first solid one."""
     result, _, _ = cstr
     (fig,) = curve_figures(result, "cstr").values()
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert "h1_B (H)" in labels and "lp1_B (LP)" in labels
     assert any("at least one stable feasible trim" in t for t in labels)
     assert not any("ρ" in t for t in labels)   # a generic model: no density, no altitude mode
@@ -177,7 +177,8 @@ def test_a_curve_that_stops_inside_the_plane_decides_nothing_beyond_its_end():
     """A Hopf line p1 = 0.5 for p2 in [0, 0.5] only (stopped, say, by max_points) over a saturation line
     p1 = 0.2 across [0, 1]; the branch at p2 = 0.25 is stable above the Hopf line. Right of the Hopf line's
     end the stable and unstable sides would join around it: nothing is decided there (undecided), and the
-    stable region is p1 > 0.5 on [0, 0.5] only."""
+    stable region is p1 > 0.5 on [0, 0.5] only. What lies past the end was not computed (the Hopf line
+    stopped there): blank, "not computed", not "undecided" (MATCONT's plane; issue 15, last trial)."""
     hopf = Line("h", "H", 0.5, 0.0, (0.0, 0.5))
     sat = Line("s", "SAT-throttle_max", 0.2, 0.0, (0.0, 1.0))
     p1 = np.linspace(0.0, 1.0, 101)
@@ -186,9 +187,11 @@ def test_a_curve_that_stops_inside_the_plane_decides_nothing_beyond_its_end():
     assert region.interval_at(0.25) == [pytest.approx((0.5, 1.0), abs=1e-12)]
     assert region.interval_at(0.49) == [pytest.approx((0.5, 1.0), abs=1e-12)]
     assert region.interval_at(0.75) == []
-    undecided = [(float(np.interp(0.75, region.p2, lo)), float(np.interp(0.75, region.p2, hi)))
-                 for lo, hi in region.undecided]
-    assert any(a <= 0.21 and b >= 0.99 for a, b in undecided if math.isfinite(a))
+    blank = [(float(np.interp(0.75, region.p2, lo)), float(np.interp(0.75, region.p2, hi)))
+             for lo, hi in region.not_computed]
+    assert any(a <= 0.21 and b >= 0.99 for a, b in blank if math.isfinite(a))
+    assert not _undecided_at(region, 0.75)
+    assert region.beyond == ("curve:h",)
 
 
 @dataclass
@@ -250,14 +253,15 @@ def test_cells_are_not_joined_across_a_crossing_in_projection_that_no_curve_reco
 def test_nothing_is_carried_past_the_end_of_a_curve_stopped_before_a_crossing_in_projection():
     """The same lines with the Hopf line stopped at p2 = 0.2 (as by max_points), before the crossing: its
     continuation would cross the saturation line unseen. Nothing joins across its end's p2, also not the
-    cell below the saturation line (infeasible at p2 = 0.5): at p2 = −0.5 the whole column is undecided,
-    neither shaded nor left blank as decided."""
+    cell below the saturation line (infeasible at p2 = 0.5): at p2 = −0.5 the whole column is not computed
+    (past the Hopf line's end), neither shaded nor left blank as decided."""
     region = _crossing_lines(hopf_span=(0.2, 1.0))
     assert region.interval_at(0.5) == [pytest.approx((0.2, 1.0), abs=1e-12)]
     assert region.interval_at(-0.5) == []
-    undecided = _undecided_at(region, -0.5)
+    blank = [(float(np.interp(-0.5, region.p2, lo)), float(np.interp(-0.5, region.p2, hi)))
+             for lo, hi in region.not_computed if math.isfinite(float(np.interp(-0.5, region.p2, lo)))]
     for p1 in (-0.4, 0.5, 0.9):
-        assert any(a < p1 < b for a, b in undecided)
+        assert any(a < p1 < b for a, b in blank)
 
 
 def test_a_crossing_the_curves_record_still_joins_the_cells():
@@ -330,5 +334,5 @@ def test_airship_envelope_legend_says_the_stability_is_at_fixed_density(tmp_path
     result = _run(tmp_path, "sl_tilt", SL_TILT.replace("TILT", "0.0") + SL_TILT_CURVES)
     assert result.branches["main"].has_altitude_mode
     (fig,) = curve_figures(result, "sl_tilt").values()
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert "stable (at fixed ρ: no altitude mode) and feasible (envelope): at least one stable feasible trim" in labels

@@ -92,5 +92,5 @@ def test_rudder_envelope_ends_at_the_rudder_curve_and_is_decided_beyond_it():
     assert "rudder_min" not in [p.name for p in branch.special_points]
     assert math.degrees(interval[0]) == pytest.approx(math.degrees(throttle), abs=0.02)
     (fig,) = curve_figures(result, "level_turn_beta_rudder").values()
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert any("rudder_min_beta" in t for t in labels)

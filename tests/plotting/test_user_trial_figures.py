@@ -50,14 +50,14 @@ def test_two_parameter_title_names_the_parameters_by_their_symbols_not_internal_
 def test_two_parameter_legend_names_every_limit_the_curves_cross():
     result = level_turn_envelope()
     (fig,) = curve_figures(result, "level_turn_beta").values()
-    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
     crossed = {p.name for c in result.curves.values() for p in c.special_points if p.kind == "SAT"}
     assert crossed == {"beta_min", "throttle_max", "V_max"}
     for name in crossed:
         assert f"crosses the limit {name}" in labels
     # every crossing is drawn with its limit's marker: as many markers of a limit as points crossing it
     ax = fig.axes[0]
-    entry = {t.get_text(): h for t, h in zip(ax.get_legend().get_texts(), ax.get_legend().legend_handles,
+    entry = {t.get_text(): h for t, h in zip(fig.legends[0].get_texts(), fig.legends[0].legend_handles,
                                               strict=True)}
     beta_marker = entry["crosses the limit beta_min"].get_marker()
     drawn = [ln for ln in ax.get_lines() if ln.get_marker() == beta_marker and len(ln.get_xdata()) == 1
@@ -83,7 +83,7 @@ def test_envelope_edge_text_box_is_placed_where_it_covers_no_curve_even_one_alon
     renderer = fig.canvas.get_renderer()
     box = box_text.get_bbox_patch().get_window_extent(renderer)
     assert covered(box, _vertices(ax)) == 0
-    assert not box.overlaps(ax.get_legend().get_window_extent(renderer))
+    assert not box.overlaps(fig.legends[0].get_window_extent(renderer))
     assert box_text.get_position() != (0.01, 0.01)   # not the lower-left corner the flat curve runs through
 
 
@@ -177,8 +177,7 @@ def test_two_key_sweep_special_points_draw_one_locus_per_value_of_the_second_key
 
 def _curve_look(fig, curve_name):
     """(colour of the curve's line, {limit: (marker, edge colour)} of its legend's crossings) of a figure."""
-    ax = fig.axes[0]
-    entry = {t.get_text(): h for t, h in zip(ax.get_legend().get_texts(), ax.get_legend().legend_handles,
+    entry = {t.get_text(): h for t, h in zip(fig.legends[0].get_texts(), fig.legends[0].legend_handles,
                                               strict=True)}
     line = next(h for text, h in entry.items() if text.startswith(f"{curve_name} ("))
     crossings = {text.removeprefix("crosses the limit "): (h.get_marker(), to_hex(h.get_markeredgecolor()))
