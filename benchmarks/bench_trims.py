@@ -11,7 +11,13 @@ two branches alone (``continue_branch``, the trims the engine computes), on
 
 Generic models: Lorenz from its scenario (the user's plain numpy f, finite-difference Jacobian by one batched
 call) against the same f with its ``model.jacobian`` and against the engine's Lorenz with its analytic
-Jacobian.
+Jacobian. The shipped f (``examples/models.lorenz``) returns ``np.array`` of its three expressions; the
+``np.stack`` of the same expressions (the example before issue 14, :func:`lorenz_stack` here, the same
+numbers) costs ~4 µs more a call on one point and is reported beside it, and so is the bound: the user
+f's own calls alone (one point per residual, one call on the 8 stencil columns per Jacobian, no wrapper,
+no stencil, no differences; the example's analytic Jacobian gives the numbers), what the generic path
+would reach with zero overhead. The three Lorenz problems are timed in interleaved rounds (the best of
+each), so that a change of the machine's load hits them alike.
 
 Times are CPU seconds of this process (single-threaded BLAS), best of a few runs: on the shared 2-core
 machine they track the unloaded wall time far better than the wall clock does."""
@@ -131,29 +137,79 @@ def run_parts() -> dict[str, float]:
     return {"whole run": whole, **parts, "the rest": max(whole - sum(parts.values()), 0.0)}
 
 
-def _scenario_problem(name: str, extra: str = ""):
+def _scenario_problem(name: str, extra: str = "", function: str | None = None):
+    """The engine's problem of a shipped example scenario, with ``extra`` lines added to its model (and its
+    ``model.function`` line replaced by ``function``)."""
     from airship_cli.maneuver.problem import build_problem
     from airship_cli.resources import scenarios_dir
     from airship_cli.scenario import scenario_from_text
 
     path = scenarios_dir() / "examples" / name
     text = path.read_text().replace("  batched: true\n", "  batched: true\n" + extra)
+    if function is not None:
+        lines = text.splitlines(keepends=True)
+        text = "".join(function if line.startswith("  function:") else line for line in lines)
     return build_problem(scenario_from_text(text, str(path))).problem
 
 
-def lorenz() -> tuple[float, float, float, int]:
-    """(generic FD s, same f with analytic Jacobian s, engine example s, points)."""
+def lorenz_stack(x, params):
+    """The Lorenz f as ``np.stack`` of its expressions (examples/models.lorenz before issue 14)."""
+    sigma, rho, beta = params["sigma"], params["rho"], params["beta"]
+    return np.stack([sigma * (x[1] - x[0]), x[0] * (rho - x[2]) - x[1], x[0] * x[1] - beta * x[2]])
+
+
+def _lorenz_bound(engine, u0, rho0):
+    """The generic Lorenz with zero overhead: its residual is the user f called with its parameters, its
+    Jacobian one call of the user f on 8 columns (the cost of the stencil's values) and then the example's
+    analytic Jacobian (the numbers, so that the branch is the same)."""
+    from airship_cli.continuation import Problem
+    from airship_cli.examples.models import lorenz as f
+
+    params = {"sigma": 10.0, "rho": rho0, "beta": 8.0 / 3.0}
+    stencil = np.repeat(np.append(u0, rho0)[:, None], 8, axis=1)
+    columns, column_params = stencil[:-1], {**params, "rho": stencil[-1]}
+    analytic = engine.jacobian
+
+    def jacobian(u, lam):
+        f(columns, column_params)
+        return analytic(u, lam)
+
+    return Problem(residual=lambda u, lam: f(u, {**params, "rho": lam}), n_unknowns=3, jacobian=jacobian,
+                   batched=True, unknown_names=("x", "y", "z"), parameter_name="rho")
+
+
+def _best_interleaved(runs: dict, rounds: int) -> dict:
+    """{name: (best CPU s, last value)} of the runs, timed in turn, ``rounds`` times each."""
+    best = {name: (float("inf"), None) for name in runs}
+    for _ in range(rounds + 1):   # the first round warms up (and counts: a best is a best)
+        for name, run in runs.items():
+            started = time.process_time()
+            value = run()
+            best[name] = (min(best[name][0], time.process_time() - started), value)
+    return best
+
+
+def lorenz() -> dict[str, tuple[float, int]]:
+    """{path: (CPU s, points)} of the Lorenz branch: the generic scenario with the shipped f (FD Jacobian),
+    with the np.stack f, the shipped f with ``model.jacobian``, the zero-overhead bound, and the engine's
+    example with its analytic Jacobian."""
     from airship_cli.continuation import ContinuationSettings, continue_branch
     from airship_cli.continuation import examples as ex
 
     settings = ContinuationSettings(initial_step=0.38, max_step=0.38, max_points=200, parameter_max=30.0)
     engine, u0, rho0 = ex.lorenz(rho0=2.0)
-    generic = _scenario_problem("lorenz.yaml")
-    with_jacobian = _scenario_problem("lorenz.yaml", "  jacobian: airship_cli.examples.models:lorenz_jacobian\n")
-    assert with_jacobian.jacobian is not None and generic.jacobian is None
-    times = [_best(lambda p=p: continue_branch(p, u0, rho0, settings), 7) for p in (generic, with_jacobian, engine)]
-    assert len({t[1].n_points for t in times}) == 1
-    return times[0][0], times[1][0], times[2][0], times[0][1].n_points
+    stack = f"  function: {os.path.abspath(__file__)}:lorenz_stack\n"
+    problems = {"generic": _scenario_problem("lorenz.yaml"),
+                "generic, np.stack f": _scenario_problem("lorenz.yaml", function=stack),
+                "with model.jacobian": _scenario_problem(
+                    "lorenz.yaml", "  jacobian: airship_cli.examples.models:lorenz_jacobian\n"),
+                "zero-overhead bound": _lorenz_bound(engine, u0, rho0),
+                "example": engine}
+    assert problems["with model.jacobian"].jacobian is not None and problems["generic"].jacobian is None
+    best = _best_interleaved({name: (lambda p=p: continue_branch(p, u0, rho0, settings))
+                              for name, p in problems.items()}, 15)
+    assert len({b.n_points for _, b in best.values()}) == 1, "the Lorenz paths gave different branches"
+    return {name: (seconds, branch.n_points) for name, (seconds, branch) in best.items()}
 
 
 def _per_call_us(function, number: int = 2000) -> float:
@@ -169,21 +225,29 @@ def _per_call_us(function, number: int = 2000) -> float:
 
 
 def lorenz_call_costs() -> dict[str, float]:
-    """What one call costs (µs) on the Lorenz branch's start: the generic scenario's residual (the user's f
-    through its checks) on one point and on the central-difference stencil (2·4 columns, one batched call), its
-    FD Jacobian through the engine's evaluator, and the engine example's residual and analytic Jacobian. The
-    user's f is plain numpy (np.stack of array expressions), the example's residual builds one small array from
-    scalars: this bounds what the generic path can reach whatever its overhead."""
+    """What one call costs (µs) on the Lorenz branch's start: the user's f alone (np.array of its expressions;
+    np.stack of them) and through the generic scenario's residual (its checks) on one point and on the
+    central-difference stencil (2·4 columns, one batched call), the generic FD Jacobian through the engine's
+    evaluator, and the engine example's residual and analytic Jacobian. The example's residual builds one
+    small array from scalars, its Jacobian one 3×4 array: the user's f on 8 columns alone costs more than
+    the analytic Jacobian, whatever the overhead around it."""
     from airship_cli.continuation import examples as ex
     from airship_cli.continuation.problem import Evaluator
+    from airship_cli.examples.models import lorenz as f
 
     engine, u0, rho0 = ex.lorenz(rho0=2.0)
     generic = _scenario_problem("lorenz.yaml")
     X = np.append(u0, rho0)
     stencil = np.repeat(X[:, None], 2 * X.size, axis=1)
+    params = {"sigma": 10.0, "rho": rho0, "beta": 8.0 / 3.0}
+    columns, column_params = stencil[:-1], {**params, "rho": stencil[-1]}
     ev_generic, ev_engine = Evaluator(generic), Evaluator(engine)
-    return {"user f, one point": _per_call_us(lambda: generic.residual(u0, rho0)),
-            "user f, 8 stencil columns": _per_call_us(lambda: generic.residual(stencil[:-1], stencil[-1])),
+    return {"raw f, one point": _per_call_us(lambda: f(u0, params)),
+            "raw f, 8 columns": _per_call_us(lambda: f(columns, column_params)),
+            "raw np.stack f, one point": _per_call_us(lambda: lorenz_stack(u0, params)),
+            "raw np.stack f, 8 columns": _per_call_us(lambda: lorenz_stack(columns, column_params)),
+            "user f, one point": _per_call_us(lambda: generic.residual(u0, rho0)),
+            "user f, 8 stencil columns": _per_call_us(lambda: generic.residual(columns, stencil[-1])),
             "generic FD Jacobian": _per_call_us(lambda: ev_generic.jacobian(X)),
             "example residual": _per_call_us(lambda: engine.residual(u0, rho0)),
             "example analytic Jacobian": _per_call_us(lambda: ev_engine.jacobian(X))}
@@ -197,8 +261,24 @@ def brusselator() -> tuple[float, float, int]:
     settings = ContinuationSettings(initial_step=0.012, max_step=0.012, max_points=500)
     engine, u0, b0 = ex.brusselator_chain(8)
     generic = _scenario_problem("brusselator.yaml")
-    times = [_best(lambda p=p: continue_branch(p, u0, b0, settings), 5) for p in (generic, engine)]
-    return times[0][0], times[1][0], times[0][1].n_points
+    best = _best_interleaved({"generic": lambda: continue_branch(generic, u0, b0, settings),
+                              "example": lambda: continue_branch(engine, u0, b0, settings)}, 5)
+    assert best["generic"][1].n_points == best["example"][1].n_points
+    return best["generic"][0], best["example"][0], best["generic"][1].n_points
+
+
+def _print_lorenz(times: dict[str, tuple[float, int]]) -> None:
+    n = times["example"][1]
+    example = times["example"][0]
+    print(f"Lorenz branch, {n} points: generic scenario (user f, FD Jacobian in one batched call) vs the engine's "
+          "example with its analytic Jacobian (x example: its speed over the example's)")
+    labels = {"generic": "generic, FD Jacobian", "generic, np.stack f": "generic, FD, np.stack f",
+              "with model.jacobian": "same f + model.jacobian", "zero-overhead bound": "bound: user f calls only",
+              "example": "engine example, analytic J"}
+    for key, label in labels.items():
+        seconds = times[key][0]
+        target = f"   (target >= {GENERIC_TARGET})" if key == "generic" else ""
+        print(f"  {label:28s} {n / seconds:7.0f} pts/s   {example / seconds:.2f} x example{target}")
 
 
 def main() -> None:
@@ -218,18 +298,13 @@ def main() -> None:
     parts = run_parts()
     print("  the run's parts (ms CPU, compiled path, each its best): "
           + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in parts.items()))
-    fd, analytic_f, engine, n = lorenz()
-    print(f"Lorenz branch, {n} points: generic scenario (user f, FD Jacobian in one batched call) vs analytic")
-    print(f"  generic, FD Jacobian         {n / fd:7.0f} pts/s")
-    print(f"  same f + model.jacobian      {n / analytic_f:7.0f} pts/s   generic/this = {analytic_f / fd:.2f}")
-    print(f"  engine example, analytic J   {n / engine:7.0f} pts/s   generic/this = {engine / fd:.2f}"
-          f"   (target >= {GENERIC_TARGET})")
+    _print_lorenz(lorenz())
     costs = lorenz_call_costs()
     print("  per call (us): " + ", ".join(f"{k} {v:.1f}" for k, v in costs.items()))
     fd, engine, n = brusselator()
     print(f"Brusselator chain N = 8, {n} points: generic scenario (FD Jacobian, 34 columns in one call) vs analytic")
     print(f"  generic, FD Jacobian         {n / fd:7.0f} pts/s")
-    print(f"  engine example, analytic J   {n / engine:7.0f} pts/s   generic/this = {engine / fd:.2f}")
+    print(f"  engine example, analytic J   {n / engine:7.0f} pts/s   generic = {engine / fd:.2f} x this")
 
 
 if __name__ == "__main__":

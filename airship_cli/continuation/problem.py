@@ -30,10 +30,12 @@ class Problem:
 
     ``residual(u, lam)`` maps ``(N,)`` and a float to ``(N,)``. With ``batched=True`` it must also
     map ``(N, k)`` and ``(k,)`` to ``(N, k)`` (broadcast over the trailing axis); finite-difference
-    Jacobians then cost one call. ``jacobian(u, lam)``, if given, returns the ``(N, N+1)`` array
-    ``[∂F/∂u | ∂F/∂λ]``. ``unknown_scales`` are typical magnitudes of the unknowns (default 1): they
-    set finite-difference steps ``δ·(|u_j| + scale_j)`` and the weights of the convergence norm
-    ``max_j |Δu_j| / (|u_j| + scale_j)``, so that no single component dominates a tolerance.
+    Jacobians then cost one call. The arrays handed to ``residual`` are the engine's own, reused (a
+    Newton iterate, a stencil's columns): it must not keep them. ``jacobian(u, lam)``, if given,
+    returns the ``(N, N+1)`` array ``[∂F/∂u | ∂F/∂λ]``. ``unknown_scales`` are typical magnitudes of
+    the unknowns (default 1): they set finite-difference steps ``δ·(|u_j| + scale_j)`` and the weights
+    of the convergence norm ``max_j |Δu_j| / (|u_j| + scale_j)``, so that no single component
+    dominates a tolerance.
     """
 
     residual: Residual
@@ -87,6 +89,20 @@ class Problem:
         return np.array([*scales, self.parameter_scale], dtype=float)
 
 
+class _Stencil:
+    """A finite-difference stencil's columns (``(m, width)``, each X with one entry moved), the views the
+    residual is called on, and the flat positions of the entries X_j + h_j and (central) X_j − h_j."""
+
+    __slots__ = ("columns", "flat", "states", "parameters", "diagonal", "second")
+
+    def __init__(self, m: int, width: int) -> None:
+        self.columns = np.empty((m, width))
+        self.flat = self.columns.reshape(-1)   # a view of the same memory
+        self.states, self.parameters = self.columns[:-1], self.columns[-1]
+        self.diagonal = np.arange(m) * (width + 1)
+        self.second = self.diagonal + m
+
+
 class Evaluator:
     """Counts evaluations and provides F(X), F on a batch of columns, and the Jacobian at X.
 
@@ -107,7 +123,7 @@ class Evaluator:
         self.n_newton_iterations = 0
         self._residual = problem.residual
         self._jacobian = problem.jacobian
-        self._stencils: dict[int, tuple[int, np.ndarray, np.ndarray]] = {}
+        self._stencils: dict[int, _Stencil] = {}
 
     # -- residuals -------------------------------------------------------------------------
     def f(self, X: np.ndarray) -> np.ndarray:
@@ -123,16 +139,19 @@ class Evaluator:
 
     def f_batch(self, Xs: np.ndarray) -> np.ndarray:
         """F at the columns of ``Xs`` (shape ``(N+1, k)``), in one call when the model is batched."""
-        k = Xs.shape[1]
+        return self._f_columns(Xs[:-1], Xs[-1], Xs.shape[1])
+
+    def _f_columns(self, U: np.ndarray, lam: np.ndarray, k: int) -> np.ndarray:
+        """F at the k columns of ``U`` (``(N, k)``) with the parameters ``lam`` (``(k,)``)."""
         self.n_function_evals += k
         if self.problem.batched:
-            out = np.asarray(self._residual(Xs[:-1], Xs[-1]), dtype=float)
+            out = np.asarray(self._residual(U, lam), dtype=float)
             if out.shape != (self.N, k):
                 raise ValueError(f"the batched residual returned shape {out.shape}, expected ({self.N}, {k})")
             return out
         out = np.empty((self.N, k))
         for j in range(k):
-            out[:, j] = self._residual(Xs[:-1, j], Xs[-1, j])
+            out[:, j] = self._residual(U[:, j], lam[j])
         return out
 
     # -- Jacobians -------------------------------------------------------------------------
@@ -170,31 +189,35 @@ class Evaluator:
         return np.ascontiguousarray(diff.transpose(1, 0, 2))
 
     def fd_jacobian(self, X: np.ndarray, f0: np.ndarray | None = None) -> np.ndarray:
-        """Finite-difference Jacobian, steps ``δ·(|X_j| + scale_j)`` (central unless configured)."""
+        """Finite-difference Jacobian, steps ``δ·(|X_j| + scale_j)`` (central unless configured).
+
+        The stencil's columns live in a buffer of this evaluator, refilled at each call (the residual
+        must not keep its input: the engine's corrector also hands it views it later overwrites)."""
         m = X.shape[0]
-        h = self.fd_step * (np.abs(X) + self.scale)
+        stencil = self._stencils.get(m) or self._stencil(m)
+        h = np.abs(X)
+        h += self.scale
+        h *= self.fd_step        # δ·(|X_j| + scale_j), the same bits as fd_step * (abs(X) + scale)
         plus = X + h
-        width, diagonal, second = self._stencils.get(m) or self._stencil(m)
-        cols = np.empty((m, width))
-        cols[:] = X[:, None]
-        flat = cols.reshape(-1)   # a view: the stencil's columns are X with one entry moved
-        flat[diagonal] = plus
+        stencil.columns[:] = X[:, None]
+        stencil.flat[stencil.diagonal] = plus
         if self.central:
             minus = X - h
-            flat[second] = minus
-            values = self.f_batch(cols)
-            return (values[:, :m] - values[:, m:]) / (plus - minus)
+            stencil.flat[stencil.second] = minus
+            values = self._f_columns(stencil.states, stencil.parameters, 2 * m)
+            J = values[:, :m] - values[:, m:]
+            J /= plus - minus
+            return J
         h = plus - X  # exactly representable steps
         if f0 is None:
             f0 = self.f(X)
-        return (self.f_batch(cols) - f0[:, None]) / h
+        J = self._f_columns(stencil.states, stencil.parameters, m) - f0[:, None]
+        J /= h
+        return J
 
-    def _stencil(self, m: int) -> tuple[int, np.ndarray, np.ndarray]:
-        """Width of the (m, 2m) central (or (m, m) forward) stencil of an X of length m, and the flat
-        positions of its entries X_j ± h_j."""
-        width = 2 * m if self.central else m
-        diagonal = np.arange(m) * (width + 1)
-        self._stencils[m] = (width, diagonal, diagonal + m)
+    def _stencil(self, m: int) -> _Stencil:
+        """The (m, 2m) central (or (m, m) forward) stencil buffer of an X of length m."""
+        self._stencils[m] = _Stencil(m, 2 * m if self.central else m)
         return self._stencils[m]
 
     def weights(self, X: np.ndarray) -> np.ndarray:

@@ -23,8 +23,10 @@ from airship_cli.model.atmosphere import density_from_altitude
 from airship_cli.model.domain import trim_margin
 from airship_cli.model.outputs import outputs as model_outputs
 from airship_cli.scenario import AirshipSystem, GenericSystem, Scenario
-from airship_cli.scenario.callables import ModelFunctionError, failure_text, where_text
+from airship_cli.scenario.callables import CheckedFunction, ModelFunctionError, failure_text, where_text
 from airship_cli.units import DisplayText, si_label
+
+_FLOAT64 = np.dtype(float)
 
 
 @dataclass(frozen=True)
@@ -102,11 +104,11 @@ def _generic_problem(scenario: Scenario) -> ManeuverProblem:
     params = dict(system.parameters)
     pname = scenario.parameter.name
     function = system.function
-
-    def residual(u: np.ndarray, lam: Any) -> np.ndarray:
-        local = dict(params)
-        local[pname] = lam
-        return np.asarray(function(u, local), dtype=float)
+    if isinstance(function, CheckedFunction):
+        residual = function.residual(params, pname)   # the checks and the float64 result, in one frame
+    else:
+        def residual(u: np.ndarray, lam: Any) -> np.ndarray:
+            return np.asarray(function(u, {**params, pname: lam}), dtype=float)
 
     names = system.state_names
     jacobian = None if system.jacobian is None else _generic_jacobian(system, params, pname, residual)
@@ -123,10 +125,11 @@ def _generic_jacobian(system: GenericSystem, params: dict, pname: str, residual)
     user, reference = system.jacobian, system.jacobian_ref
 
     def jacobian(u: np.ndarray, lam: float) -> np.ndarray:
-        local = dict(params)
-        local[pname] = lam
+        local = {**params, pname: lam}
         try:
-            J = np.asarray(user(u, local), dtype=float)
+            J = user(u, local)
+            if type(J) is not np.ndarray or J.dtype is not _FLOAT64:
+                J = np.asarray(J, dtype=float)
         except KeyboardInterrupt:
             raise
         except BaseException as exc:  # user code: the model's failure, named

@@ -149,6 +149,7 @@ def where_text(x: Any, params: dict[str, Any], limit: int = 6) -> str:
 
 
 _NUMERIC_KINDS = frozenset("iufcm")   # the dtype kinds np.issubdtype(kind, np.number) accepts (bool is not one)
+_FLOAT64 = np.dtype(float)
 
 BATCHED_HINT = ("; it was called batched (model.batched: true): is `batched` right? A batched function takes "
                 "x of shape (n, k) and parameters of shape (k,) and returns shape (n, k)")
@@ -176,13 +177,40 @@ class CheckedFunction:
         except KeyboardInterrupt:
             raise
         except BaseException as exc:  # user code: report it as the model's failure, not as ours
-            what = failure_text(exc).removeprefix("it ") if isinstance(exc, SystemExit) else \
-                f"raised {failure_text(exc)}"
-            raise self._fail(what, x, params) from exc
+            raise self._raised(exc, x, params) from exc
         arr, problem = self.checked(out, x)
         if problem:
             raise self._fail(problem, x, params)
         return arr
+
+    def residual(self, params: dict[str, Any], name: str) -> Callable[[np.ndarray, Any], np.ndarray]:
+        """``F(u, λ) = f(u, params with params[name] = λ)`` as float64, with this function's checks.
+
+        What the engine calls a few hundred times a branch (issue 14): the checks of :meth:`__call__`
+        inlined, no conversion of a float64 result. The function gets a new dict at every call (it may
+        keep or change the one it got without changing later calls)."""
+        function, checked = self.function, self.checked
+
+        def residual(u: np.ndarray, lam: Any) -> np.ndarray:
+            local = {**params, name: lam}
+            try:
+                out = function(u, local)
+            except KeyboardInterrupt:
+                raise
+            except BaseException as exc:  # user code: report it as the model's failure, not as ours
+                raise self._raised(exc, u, local) from exc
+            if type(out) is np.ndarray and out.dtype is _FLOAT64 and out.shape == getattr(u, "shape", None):
+                return out      # the usual case: no checks beyond these, nothing converted
+            arr, problem = checked(out, u)
+            if problem:
+                raise self._fail(problem, u, local)
+            return np.asarray(arr, dtype=float)
+
+        return residual
+
+    def _raised(self, exc: BaseException, x: Any, params: dict[str, Any]) -> ModelFunctionError:
+        what = failure_text(exc).removeprefix("it ") if isinstance(exc, SystemExit) else f"raised {failure_text(exc)}"
+        return self._fail(what, x, params)
 
     def _fail(self, what: str, x: Any, params: dict[str, Any]) -> ModelFunctionError:
         return ModelFunctionError(f"model.function '{self.reference}' {what} (at {where_text(x, params)})"
