@@ -16,8 +16,10 @@ Jacobian. The shipped f (``examples/models.lorenz``) returns ``np.array`` of its
 numbers) costs ~4 µs more a call on one point and is reported beside it, and so is the bound: the user
 f's own calls alone (one point per residual, one call on the 8 stencil columns per Jacobian, no wrapper,
 no stencil, no differences; the example's analytic Jacobian gives the numbers), what the generic path
-would reach with zero overhead. The three Lorenz problems are timed in interleaved rounds (the best of
-each), so that a change of the machine's load hits them alike.
+would reach with zero overhead. The Brusselator chain likewise: the shipped f (A_i once per N, x²y once,
+the Laplacian from one difference) beside the plain f of before (:func:`brusselator_chain_plain`, the
+same numbers). The problems of each model are timed in interleaved rounds (the best of each), so that a
+change of the machine's load hits them alike.
 
 Times are CPU seconds of this process (single-threaded BLAS), best of a few runs: on the shared 2-core
 machine they track the unloaded wall time far better than the wall clock does."""
@@ -253,18 +255,40 @@ def lorenz_call_costs() -> dict[str, float]:
             "example analytic Jacobian": _per_call_us(lambda: ev_engine.jacobian(X))}
 
 
-def brusselator() -> tuple[float, float, int]:
-    """(generic FD s, engine example with its analytic Jacobian s, points) of the chain of 8 cells."""
+def brusselator_chain_plain(x, params):
+    """examples/models.brusselator_chain before issue 14 (the same numbers): A_i and x²y computed at every
+    call, the Laplacian by two in-place sums."""
+    b, dx, dy = params["B"], params.get("Dx", 0.008), params.get("Dy", 0.016)
+    n = x.shape[0] // 2
+    u, v = x[:n], x[n:]
+    a = (1.0 + 0.2 * np.cos(np.pi * np.arange(n) / (n - 1))).reshape((n,) + (1,) * (x.ndim - 1))
+    scale = (n - 1) ** 2
+    return np.concatenate([a - (b + 1.0) * u + u * u * v + dx * scale * _laplacian_plain(u),
+                           b * u - u * u * v + dy * scale * _laplacian_plain(v)])
+
+
+def _laplacian_plain(w):
+    out = np.zeros_like(w)
+    out[1:] += w[:-1] - w[1:]
+    out[:-1] += w[1:] - w[:-1]
+    return out
+
+
+def brusselator() -> dict[str, tuple[float, int]]:
+    """{path: (CPU s, points)} of the chain of 8 cells: the generic scenario (FD Jacobian) with the shipped
+    f and with the plain f of before, and the engine's example with its analytic Jacobian."""
     from airship_cli.continuation import ContinuationSettings, continue_branch
     from airship_cli.continuation import examples as ex
 
     settings = ContinuationSettings(initial_step=0.012, max_step=0.012, max_points=500)
     engine, u0, b0 = ex.brusselator_chain(8)
-    generic = _scenario_problem("brusselator.yaml")
-    best = _best_interleaved({"generic": lambda: continue_branch(generic, u0, b0, settings),
-                              "example": lambda: continue_branch(engine, u0, b0, settings)}, 5)
-    assert best["generic"][1].n_points == best["example"][1].n_points
-    return best["generic"][0], best["example"][0], best["generic"][1].n_points
+    plain = f"  function: {os.path.abspath(__file__)}:brusselator_chain_plain\n"
+    problems = {"generic": _scenario_problem("brusselator.yaml"),
+                "generic, plain f": _scenario_problem("brusselator.yaml", function=plain), "example": engine}
+    best = _best_interleaved({name: (lambda p=p: continue_branch(p, u0, b0, settings))
+                              for name, p in problems.items()}, 5)
+    assert len({b.n_points for _, b in best.values()}) == 1, "the Brusselator paths gave different branches"
+    return {name: (seconds, branch.n_points) for name, (seconds, branch) in best.items()}
 
 
 def _print_lorenz(times: dict[str, tuple[float, int]]) -> None:
@@ -301,10 +325,13 @@ def main() -> None:
     _print_lorenz(lorenz())
     costs = lorenz_call_costs()
     print("  per call (us): " + ", ".join(f"{k} {v:.1f}" for k, v in costs.items()))
-    fd, engine, n = brusselator()
+    times = brusselator()
+    n, example = times["example"][1], times["example"][0]
     print(f"Brusselator chain N = 8, {n} points: generic scenario (FD Jacobian, 34 columns in one call) vs analytic")
-    print(f"  generic, FD Jacobian         {n / fd:7.0f} pts/s")
-    print(f"  engine example, analytic J   {n / engine:7.0f} pts/s   generic = {engine / fd:.2f} x this")
+    for key, label in (("generic", "generic, FD Jacobian"), ("generic, plain f", "generic, FD, plain f (before)"),
+                       ("example", "engine example, analytic J")):
+        seconds = times[key][0]
+        print(f"  {label:29s} {n / seconds:7.0f} pts/s   {example / seconds:.2f} x example")
 
 
 if __name__ == "__main__":

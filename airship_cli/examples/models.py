@@ -8,6 +8,8 @@ right-hand sides. Known answers (Hopf and fold locations) are asserted in ``test
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 
@@ -41,21 +43,36 @@ def brusselator(x, params):
 
 
 def brusselator_chain(x, params):
-    """Chain of N = len(x)/2 cells on [0, 1] with zero-flux ends."""
+    """Chain of N = len(x)/2 cells on [0, 1] with zero-flux ends (N ≥ 2).
+
+    Written for numpy's cost per call (issue 14; the numbers of the plain form to the bit): the cells'
+    A_i computed once per N, x²y once, the Laplacian from one difference of neighbours."""
     b, dx, dy = params["B"], params.get("Dx", 0.008), params.get("Dy", 0.016)
     n = x.shape[0] // 2
     u, v = x[:n], x[n:]
-    shape = (n,) + (1,) * (x.ndim - 1)
-    a = (1.0 + 0.2 * np.cos(np.pi * np.arange(n) / (n - 1))).reshape(shape)
+    a = _chain_a(n, x.ndim)
     scale = (n - 1) ** 2
-    return np.concatenate([a - (b + 1.0) * u + u * u * v + dx * scale * _path_laplacian(u),
-                           b * u - u * u * v + dy * scale * _path_laplacian(v)])
+    uuv = u * u * v
+    return np.concatenate([a - (b + 1.0) * u + uuv + dx * scale * _path_laplacian(u),
+                           b * u - uuv + dy * scale * _path_laplacian(v)])
+
+
+@functools.cache
+def _chain_a(n: int, ndim: int) -> np.ndarray:
+    """A_i = 1 + 0.2 cos(π i/(N − 1)) shaped (N, 1, ...) to broadcast over x of ``ndim`` axes (read-only:
+    shared by every call)."""
+    a = (1.0 + 0.2 * np.cos(np.pi * np.arange(n) / (n - 1))).reshape((n,) + (1,) * (ndim - 1))
+    a.setflags(write=False)
+    return a
 
 
 def _path_laplacian(w):
-    out = np.zeros_like(w)
-    out[1:] += w[:-1] - w[1:]
-    out[:-1] += w[1:] - w[:-1]
+    """(w_{i−1} − w_i) + (w_{i+1} − w_i) along axis 0, a missing neighbour's term 0 (zero flux)."""
+    out = np.empty_like(w)
+    d = w[1:] - w[:-1]
+    out[0] = d[0]
+    out[-1] = -d[-1]
+    np.subtract(d[1:], d[:-1], out=out[1:-1])
     return out
 
 
