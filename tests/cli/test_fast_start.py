@@ -10,6 +10,7 @@ import sys
 
 import pytest
 
+from airship_cli.cli.app import COMMAND_MODULES, _named_command
 from airship_cli.kernels import loader
 from airship_cli.resources import scenarios_dir
 from airship_cli.simulation import lsoda
@@ -126,25 +127,37 @@ def test_continue_gives_the_same_bits_with_the_ahead_of_time_and_the_jit_kernels
             assert np.asarray(value).tobytes() == np.asarray(jit[name]).tobytes(), name
 
 
-def test_continue_imports_no_metadata_reader_optimizer_integrator_or_plotting(tmp_path):
-    """The version is a constant (no importlib.metadata), pydantic's plugin scan is skipped without its
-    loader's import, and a branch needs no scipy.optimize, scipy.integrate, Dask or matplotlib."""
+SCIPY_PACKAGES = ("scipy.integrate", "scipy.optimize", "scipy.sparse", "scipy.special", "scipy.linalg", "scipy.fft")
+
+
+def test_continue_imports_no_scipy_package_dask_or_plotting(tmp_path):
+    """A branch needs LAPACK (kernels/lapack.py: one compiled module) and none of scipy's packages."""
     probe = _loaded_after("continue", str(scenarios_dir() / "level_turn.yaml"), "-o", str(tmp_path / "out.h5"), "-q",
-                          also=("importlib.metadata", "scipy.integrate", "scipy.sparse", "scipy.special"))
+                          also=SCIPY_PACKAGES)
     assert probe["code"] == 0
-    assert set(probe["loaded"]) <= {"h5py", "scipy", "numba"}
+    assert not set(probe["loaded"]) & set(SCIPY_PACKAGES + ("dask", "distributed", "matplotlib"))
     assert "h5py" in probe["loaded"]
 
 
 @pytest.mark.skipif(not lsoda.COMPILED, reason="this scipy's LSODA is not the interface simulation/lsoda.py drives")
-def test_simulate_with_lsoda_imports_neither_scipy_integrate_nor_optimize(tmp_path):
+def test_simulate_with_lsoda_imports_no_scipy_package(tmp_path):
     """A flight's LSODA steps and event roots run on scipy's two compiled routines alone (simulation/lsoda.py):
     none of scipy.integrate's or scipy.optimize's packages (their special functions, sparse matrices, array API)."""
     probe = _loaded_after("simulate", str(scenarios_dir() / "ascend.yaml"), "-o", str(tmp_path / "out.h5"), "-q",
-                          also=("importlib.metadata", "scipy.integrate", "scipy.sparse", "scipy.special",
-                                "scipy.linalg", "scipy.fft"))
+                          also=SCIPY_PACKAGES)
     assert probe["code"] in (0, 1)
-    assert set(probe["loaded"]) <= {"h5py", "scipy", "numba"}
+    assert not set(probe["loaded"]) & set(SCIPY_PACKAGES + ("dask", "distributed", "matplotlib"))
+
+
+@needs_aot
+@pytest.mark.parametrize("command,name", [("continue", "level_turn.yaml"), ("simulate", "ascend.yaml")])
+def test_a_run_with_the_ahead_of_time_kernels_imports_no_metadata_reader(command, name, tmp_path):
+    """The version is a constant and pydantic's plugin scan is skipped without its loader's import (numba's
+    JIT reads distribution metadata itself)."""
+    probe = _loaded_after(command, str(scenarios_dir() / name), "-o", str(tmp_path / "out.h5"), "-q",
+                          also=("importlib.metadata",))
+    assert probe["code"] in (0, 1)
+    assert "importlib.metadata" not in probe["loaded"]
 
 
 def test_the_version_is_the_installed_distributions():
@@ -183,3 +196,20 @@ def test_the_cli_collects_young_garbage_less_often_and_skips_pydantics_plugin_lo
 def test_a_users_pydantic_plugin_setting_gets_pydantics_own_loader():
     found = _start_settings({**os.environ, "PYDANTIC_DISABLE_PLUGINS": "some_plugin"})
     assert found["metadata"] is True            # pydantic's loader scanned the entry points itself
+
+
+@pytest.mark.parametrize("command", ["continue", "simulate", "validate"])
+def test_a_command_registers_only_its_own_module(command):
+    others = tuple(f"airship_cli.cli.{m}" for c, m in COMMAND_MODULES.items() if c != command)
+    probe = _loaded_after(command, "--help", also=others + (f"airship_cli.cli.{COMMAND_MODULES[command]}",))
+    assert probe["code"] == 0
+    assert probe["loaded"] == [f"airship_cli.cli.{COMMAND_MODULES[command]}"]
+
+
+@pytest.mark.parametrize("argv", [[], ["--help"], ["-V", "continue"], ["contin"], ["continue", "x.yaml"]])
+def test_every_command_is_registered_unless_argv_starts_with_ones_name(argv, monkeypatch):
+    monkeypatch.delenv("_AIRSHIP_COMPLETE", raising=False)
+    expected = argv[0] if argv and argv[0] in COMMAND_MODULES else None
+    assert _named_command(argv) == expected
+    monkeypatch.setenv("_AIRSHIP_COMPLETE", "complete_bash")          # shell completion needs them all
+    assert _named_command(argv) is None
