@@ -57,11 +57,16 @@ def extension_module(name: str) -> types.ModuleType | None:
     installed top-level package under its own name, without running the ``__init__`` of the packages
     between (``scipy.linalg``'s imports all of scipy.linalg). A later import of ``name`` by the package
     itself finds it in ``sys.modules``: the very same objects. None when there is no such file or it does
-    not load (the package's layout changed): the caller then imports the package's public module."""
+    not load (the package's layout changed): the caller then imports the package's public module. The
+    top-level package is not imported either (scipy's ``__init__``: 4-5 ms); its own import later finds
+    the module loaded."""
     if name in sys.modules:
         return sys.modules[name]
     top, *inner, leaf = name.split(".")
-    folder = Path(importlib.import_module(top).__file__).resolve().parent.joinpath(*inner)
+    folder = package_folder(top)
+    if folder is None:
+        return None
+    folder = folder.joinpath(*inner)
     path = next((folder / f"{leaf}{suffix}" for suffix in importlib.machinery.EXTENSION_SUFFIXES
                  if (folder / f"{leaf}{suffix}").is_file()), None)
     if path is None:
@@ -74,3 +79,14 @@ def extension_module(name: str) -> types.ModuleType | None:
         return None
     sys.modules[name] = module
     return module
+
+
+def package_folder(top: str) -> Path | None:
+    """The folder of the installed top-level package ``top``, found without importing it."""
+    module = sys.modules.get(top)
+    if module is not None:
+        return Path(module.__file__).resolve().parent
+    spec = importlib.util.find_spec(top)
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    return Path(next(iter(spec.submodule_search_locations))).resolve()

@@ -35,3 +35,27 @@ def test_constraint_fallback_output_gap_calls_the_outputs_function():
     c = np.array([0.5, 0.1, 0.0, 0.05, 0.0])
     gap = output_gap(3)
     assert gap(x, c, 0.0889, vehicle, 0.25) == outputs(x, c, 0.0889, vehicle)[3] - 0.25
+
+
+def test_an_extension_module_loads_by_its_file_without_its_packages_and_they_then_share_it():
+    code = (
+        "import sys\n"
+        "from airship_cli.lazy import extension_module\n"
+        "zeros = extension_module('scipy.optimize._zeros')\n"
+        "assert zeros is not None and sys.modules['scipy.optimize._zeros'] is zeros\n"
+        "assert 'scipy' not in sys.modules and 'scipy.optimize' not in sys.modules\n"
+        "assert extension_module('scipy.optimize._zeros') is zeros\n"
+        "import scipy.optimize, scipy.optimize._zeros_py as py\n"
+        "assert py._zeros is zeros\n"
+        "assert extension_module('scipy.optimize._no_such_module') is None\n"
+        "assert extension_module('no_such_package_anywhere._x') is None\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=120)
+
+
+def test_the_temporary_files_host_is_the_socket_host_name():
+    import socket
+
+    from airship_cli.results import atomic
+
+    assert atomic._host_name() == socket.gethostname()

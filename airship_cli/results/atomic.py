@@ -6,7 +6,6 @@ import contextlib
 import glob
 import os
 import re
-import socket
 import tempfile
 import time
 from collections.abc import Iterator
@@ -15,7 +14,18 @@ from pathlib import Path
 from airship_cli.errors import InputError, OutputExistsError
 
 _TMP_RESERVE = 48    # bytes of a temporary's name beyond the target's: ".<name>.<pid>@<host>.<random>.tmp"
-_HOST = re.sub(r"[^A-Za-z0-9-]", "", socket.gethostname())[:16] or "host"
+
+
+def _host_name() -> str:
+    """``socket.gethostname()``: the node name of ``uname`` where there is one (no socket import)."""
+    if hasattr(os, "uname"):
+        return os.uname().nodename
+    import socket
+
+    return socket.gethostname()
+
+
+_HOST = re.sub(r"[^A-Za-z0-9-]", "", _host_name())[:16] or "host"
 _LEGACY_AGE_S = 24 * 3600.0   # a temporary without the owner's pid (older versions) is stale after a day
 
 

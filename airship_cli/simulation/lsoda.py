@@ -11,21 +11,24 @@ needs two compiled routines: ``scipy.integrate._odepack.lsoda`` (one LSODA step)
 ``OdeSolver``, ``ode`` and ``lsoda`` integrator: the same work arrays, flags and calls in the same order,
 under the same attribute names (``solver._lsoda_solver._integrator.rwork`` …, which ``stepping`` reads), so
 the steps and numbers are scipy's to the bit; :func:`brentq` is ``scipy.optimize.brentq`` the same way
-(tests/simulation/test_lsoda.py runs each beside scipy's). Where the routines are not there or not of the
-interface these calls were written for (another scipy), :data:`LSODA` and :func:`brentq` are scipy's own.
+(tests/simulation/test_lsoda.py runs each beside scipy's). With another scipy than the one these calls
+were checked against (:data:`VERIFIED_SCIPY`; the tests say when the installed one is not) or without the
+routines, :data:`LSODA` and :func:`brentq` are scipy's own.
 """
 
 from __future__ import annotations
 
 import operator
+import re
+import sys
 import warnings
 
 import numpy as np
 
-from airship_cli.lazy import extension_module
+from airship_cli.lazy import extension_module, package_folder
 
 EPS = np.finfo(float).eps
-MIN_SCIPY = (1, 17)   # the first scipy whose LSODA step is _odepack.lsoda with its state arrays (_ode.py)
+VERIFIED_SCIPY = ((1, 17),)   # the scipy whose LSODA, ode and brentq these mirror (tests/simulation/test_lsoda.py)
 BRENT_RTOL = 4 * EPS  # scipy.optimize's _rtol: the smallest rtol brentq accepts
 BRENT_MAXITER = 100   # scipy.optimize's _iter: brentq's default maxiter
 MESSAGES = {          # scipy.integrate._ode.lsoda.messages
@@ -40,11 +43,18 @@ MESSAGES = {          # scipy.integrate._ode.lsoda.messages
 }
 
 
-def _scipy_version() -> tuple[int, int]:
-    import scipy
-
-    major, minor = scipy.__version__.split(".")[:2]
-    return int(major), int("".join(c for c in minor if c.isdigit()) or 0)
+def _scipy_version() -> tuple[int, int] | None:
+    """scipy's (major, minor), read from its ``version.py`` without importing scipy (its ``__init__``:
+    5-30 ms); None when that file says nothing readable."""
+    module = sys.modules.get("scipy")
+    if module is not None:
+        text = f'version = "{module.__version__}"'
+    else:
+        folder = package_folder("scipy")
+        path = None if folder is None else folder / "version.py"
+        text = path.read_text() if path is not None and path.is_file() else ""
+    found = re.search(r"^version\s*=\s*['\"](\d+)\.(\d+)", text, re.MULTILINE)
+    return None if found is None else (int(found.group(1)), int(found.group(2)))
 
 
 class _LsodaIntegrator:
@@ -277,9 +287,10 @@ def _scipy_brentq(f, a, b, xtol, rtol, maxiter=BRENT_MAXITER):
     return scipys(f, a, b, xtol=xtol, rtol=rtol, maxiter=maxiter)
 
 
-_SUPPORTED = _scipy_version() >= MIN_SCIPY
-_ODEPACK = extension_module("scipy.integrate._odepack") if _SUPPORTED else None
-_ZEROS = extension_module("scipy.optimize._zeros") if _SUPPORTED else None
-COMPILED = _ODEPACK is not None and hasattr(_ODEPACK, "lsoda")
+SCIPY = _scipy_version()
+VERIFIED = SCIPY in VERIFIED_SCIPY
+_ODEPACK = extension_module("scipy.integrate._odepack") if VERIFIED else None
+_ZEROS = extension_module("scipy.optimize._zeros") if VERIFIED else None
+COMPILED = _ODEPACK is not None and hasattr(_ODEPACK, "lsoda") and _ZEROS is not None and hasattr(_ZEROS, "_brentq")
 LSODA = _CompiledLSODA if COMPILED else _scipy_lsoda()
-brentq = _compiled_brentq if _ZEROS is not None and hasattr(_ZEROS, "_brentq") else _scipy_brentq
+brentq = _compiled_brentq if COMPILED else _scipy_brentq

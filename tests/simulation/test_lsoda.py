@@ -18,6 +18,13 @@ needs_compiled = pytest.mark.skipif(not lsoda.COMPILED, reason="this scipy's LSO
                                                                "simulation/lsoda.py drives: scipy's own is used")
 
 
+def test_the_installed_scipy_is_the_one_the_compiled_lsoda_mirrors():
+    """A new scipy: compare simulation/lsoda.py with its scipy.integrate (_ivp/lsoda.py, _ivp/base.py,
+    _ode.py: class lsoda) and scipy.optimize.brentq, then add it to VERIFIED_SCIPY (these tests then run)."""
+    assert lsoda.VERIFIED, f"scipy {lsoda.SCIPY}: flights use scipy's own LSODA (0.25-0.35 s more per start)"
+    assert lsoda.COMPILED and lsoda.LSODA is lsoda._CompiledLSODA
+
+
 def _robertson(t, y):
     """Robertson's stiff chemistry (LSODA switches from Adams to BDF on it)."""
     return np.array([-0.04 * y[0] + 1e4 * y[1] * y[2], 0.04 * y[0] - 1e4 * y[1] * y[2] - 3e7 * y[1] ** 2,
