@@ -4,7 +4,9 @@ The turn envelope of a trim branch is the largest |turn rate| and the smallest |
 its stable feasible trims (and, for comparison, among its feasible trims whatever their stability):
 the closure of those sets (``maneuver.intervals.closure``), so that the located boundary points (the
 Hopf point, a saturation with its limit exactly active) count whatever the sign of rounding at them.
-A β sweep of the level turn gives the turn-performance envelope against β.
+A β sweep of the level turn gives the turn-performance envelope against β. A quantity held along the
+branch (the turn rate of a scenario that constrains it) has no extreme: its value is kept with
+``held`` set and no parameter, as ``airship continue`` skips a designed point over a held quantity.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from airship_cli.maneuver import ContinuationResult, TrimBranch, designed_points, stable_feasible
+from airship_cli.maneuver.analysis import is_held
 from airship_cli.maneuver.intervals import closure
 
 ENVELOPE = (  # (field, quantity, pick, mask)
@@ -53,10 +56,12 @@ class DesignedDigest:
 
 @dataclass(frozen=True)
 class Extreme:
-    """An envelope value (SI, NaN when no trim qualifies) and the parameter where it is reached."""
+    """An envelope value (SI, NaN when no trim qualifies) and the parameter where it is reached; ``held``:
+    the value is the same at every qualifying trim (no extreme, parameter NaN)."""
 
     value: float = math.nan
     parameter: float = math.nan
+    held: bool = False
 
 
 @dataclass(frozen=True)
@@ -98,14 +103,16 @@ def _extreme(branch: TrimBranch, mask: np.ndarray, quantity: str, pick: str) -> 
     masked = np.where(mask & ~np.isnan(values), values, np.nan)
     if np.all(np.isnan(masked)):
         return Extreme()
+    if is_held(values, mask):
+        return Extreme(float(np.nanmax(masked)), math.nan, held=True)
     i = int(np.nanargmax(masked) if pick == "max" else np.nanargmin(masked))
     return Extreme(float(values[i]), float(branch.parameter[i]))
 
 
 def _better(a: Extreme, b: Extreme, pick: str) -> Extreme:
-    if math.isnan(a.value):
+    if math.isnan(a.value) or (a.held and not b.held and not math.isnan(b.value)):
         return b
-    if math.isnan(b.value):
+    if math.isnan(b.value) or (b.held and not a.held):
         return a
     return (max if pick == "max" else min)(a, b, key=lambda e: e.value)
 

@@ -14,7 +14,9 @@ counts and row indices ``1``):
 - ``/special_points`` and ``/designed_points``: one row per point, ``task`` the row in ``/tasks``;
 - ``/envelope``: per task, ``max_turn_rate`` (rad/s) and ``min_turn_radius`` (m) among stable feasible
   trims with the ``*_parameter`` where each is reached, the same among feasible trims
-  (``*_feasible``), and ``n_stable_feasible``; NaN where no trim qualifies or the task failed.
+  (``*_feasible``), and ``n_stable_feasible``; NaN where no trim qualifies or the task failed;
+  ``*_held`` (0/1): the quantity is the same at every qualifying trim (a constrained turn rate): the
+  value is that one, the parameter NaN (no extreme, as no designed point is taken over a held quantity).
 """
 
 from __future__ import annotations
@@ -163,6 +165,7 @@ def _write_envelope(f: h5py.File, report) -> None:
         write_column(g, f"{field}_parameter", [d.envelope[field].parameter if d else math.nan for d in rows],
                 parameter_unit)
         g[field].attrs["among"] = which
+        write_column(g, f"{field}_held", [bool(d and d.envelope[field].held) for d in rows], COUNT, dtype=np.int8)
     write_column(g, "n_stable_feasible", [d.n_stable_feasible if d else -1 for d in rows], COUNT, dtype=np.int64)
     g.attrs["description"] = ("turn envelope per task: max |turn rate| and min |turn radius| among stable "
                               "feasible trims (and among feasible trims: *_feasible); x axis: "

@@ -113,14 +113,18 @@ def envelope_table(report) -> Table:
             table.add_row(*row, "–", "–", "–", "–", "–")
             continue
         e = d.envelope
-        row += [f"{_value_text(e['max_turn_rate'].value, 'rad/s')} "
-                f"({_value_text(e['max_turn_rate_feasible'].value, 'rad/s')})",
-                _value_text(e["max_turn_rate"].parameter, unit),
-                f"{_value_text(e['min_turn_radius'].value, 'm')} "
-                f"({_value_text(e['min_turn_radius_feasible'].value, 'm')})",
-                _value_text(e["min_turn_radius"].parameter, unit), str(d.n_stable_feasible)]
+        rate, radius = (f"{_extreme_text(e[f], si)} ({_extreme_text(e[f + '_feasible'], si)})"
+                        for f, si in (("max_turn_rate", "rad/s"), ("min_turn_radius", "m")))
+        row += [rate, _value_text(e["max_turn_rate"].parameter, unit),
+                radius, _value_text(e["min_turn_radius"].parameter, unit), str(d.n_stable_feasible)]
         table.add_row(*row)
     return table
+
+
+def _extreme_text(extreme, si_unit: str) -> str:
+    """An envelope value, or ``held at 0.8`` for a quantity held along the branch (no extreme to name)."""
+    text = _value_text(extreme.value, si_unit)
+    return f"held at {text}" if extreme.held else text
 
 
 def _turns(digest) -> bool:

@@ -107,7 +107,12 @@ def _turns(curve) -> list[str]:
     lo, label = to_display(float(np.min(np.abs(rate))), unit_rate)
     hi, _ = to_display(float(np.max(np.abs(rate))), unit_rate)
     finite = radius[np.isfinite(radius)]
-    out = [f"|turn rate| {fmt(float(lo))} to {fmt(float(hi))} {label}"]
+    out = [f"|turn rate| {_span(float(lo), float(hi))} {label}"]
     if finite.size:
-        out.append(f"|turn radius| {fmt(float(finite.min()))} to {fmt(float(finite.max()))} m")
+        out.append(f"|turn radius| {_span(float(finite.min()), float(finite.max()))} m")
     return out
+
+
+def _span(lo: float, hi: float) -> str:
+    """``0.5 to 0.8``, or ``held at 0.8`` where both ends read the same (a constrained turn rate)."""
+    return f"held at {fmt(lo)}" if fmt(lo) == fmt(hi) else f"{fmt(lo)} to {fmt(hi)}"

@@ -121,7 +121,7 @@ _CRITERIA = (
 HELD_RTOL = 1e-9   # a quantity within this (relative) spread over the pool is held fixed
 
 
-def _held(values: np.ndarray, ok: np.ndarray) -> bool:
+def is_held(values: np.ndarray, ok: np.ndarray) -> bool:
     """Whether a quantity is the same at every trim of the pool (two or more)."""
     v = values[ok & np.isfinite(values)]
     return v.size > 1 and float(np.ptp(v)) <= HELD_RTOL * (1.0 + float(np.max(np.abs(v))))
@@ -139,7 +139,7 @@ def design_notes(branch: TrimBranch, margin: DesignMargin | None = None) -> list
     for label in dict.fromkeys(row[1] for row in _CRITERIA):
         rows = [row for row in _CRITERIA if row[1] == label and row[2] in names and (turning or not row[4])]
         held = [f"{q} is held at {display_text(float(branch.column(q)[0][ok][0]), branch.column(q)[1])}"
-                for _, _, q, _, _ in rows if _held(branch.column(q)[0], ok)]
+                for _, _, q, _, _ in rows if is_held(branch.column(q)[0], ok)]
         if not held:
             continue
         if label not in chosen:
@@ -172,7 +172,7 @@ def designed_points(branch: TrimBranch, turn_rate_floor: float = 1e-6,
             continue
         values, _ = branch.column(quantity)
         values = np.abs(values) if is_turn else values
-        if _held(values, ok):
+        if is_held(values, ok):
             continue
         masked = np.where(ok & np.isfinite(values), values, np.nan)
         if np.all(np.isnan(masked)):

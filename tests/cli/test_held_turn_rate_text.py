@@ -1,0 +1,26 @@
+"""A curve of trims at a constrained turn rate says the rate is held (new-user trial, issue 15: the
+envelope note read '|turn rate| 0.8 to 0.8 deg/s')."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+
+from airship_cli.cli.curves_display import _turns
+
+
+def _curve(rates):
+    rates = np.asarray(rates, float)
+    return SimpleNamespace(output_names=("turn_rate", "turn_radius"), output_units=("rad/s", "m"),
+                           outputs=np.column_stack([rates, 12.0 / rates]))
+
+
+def test_a_held_turn_rate_along_a_curve_reads_held_at_its_value():
+    held = math.radians(0.8) * (1 + np.array([0.0, 3e-15, -2e-15]))
+    assert _turns(_curve(held)) == ["|turn rate| held at 0.8 deg/s", "|turn radius| held at 859.437 m"]
+
+
+def test_a_varying_turn_rate_along_a_curve_reads_as_a_range():
+    assert _turns(_curve(np.radians([0.5, 0.8])))[0] == "|turn rate| 0.5 to 0.8 deg/s"
