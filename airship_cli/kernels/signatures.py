@@ -20,15 +20,17 @@ import numpy as np
 KERNEL_SOURCES = (
     "model/equations.py", "model/trim_equations.py", "model/atmosphere.py", "model/names.py",
     "model/params.py", "simulation/controls.py", "simulation/flight_kernels.py",
-    "kernels/marks.py", "kernels/signatures.py", "kernels/build.py",
+    "kernels/marks.py", "kernels/signatures.py", "kernels/build.py", "continuation/codim2/dense.py",
 )
 
 # the modules that mark the entry points (imported by the build)
 MODULES = ("airship_cli.model.equations", "airship_cli.model.trim_equations", "airship_cli.model.atmosphere",
-           "airship_cli.simulation.controls", "airship_cli.simulation.flight_kernels")
+           "airship_cli.simulation.controls", "airship_cli.simulation.flight_kernels",
+           "airship_cli.continuation.codim2.dense")
 
 F8, C16, I8, B1 = "f8", "c16", "i8", "b1"
 F8_1, F8_2, F8_3, I8_1, I8_2 = "f8[:]", "f8[:, :]", "f8[:, :, :]", "i8[:]", "i8[:, :]"
+C16_2 = "c16[:, :]"
 NEW_F8_1, NEW_F8_2 = "f8[::1]", "f8[:, ::1]"
 _DTYPE_CHARS = {name: np.dtype(name).char for name in ("f8", "c16", "i8")}
 
@@ -66,6 +68,7 @@ def _one(result: str, *args: str) -> tuple[Variant, ...]:
 
 
 _TRIM_SPEC = (F8_1, F8_1, I8_1, I8_2)      # pv, base, slots, rows
+_DENSE = "airship_cli.continuation.codim2.dense"
 
 EXPORTS: dict[str, tuple[Variant, ...]] = {
     "airship_cli.model.equations:derivative_columns": _real_complex("void", (F8_1, F8_2, F8_2), (1, 2)),
@@ -82,6 +85,12 @@ EXPORTS: dict[str, tuple[Variant, ...]] = {
     "airship_cli.simulation.controls:law_controls": _one(NEW_F8_1, F8_1, F8, F8, F8),
     "airship_cli.simulation.flight_kernels:phase_rates": _one(NEW_F8_1, F8, F8_1, F8_1, F8_1, F8_1),
     "airship_cli.simulation.flight_kernels:bounds_step": _one(B1, F8_1, I8_1, *(F8_1,) * 5),
+    # the small dense algebra of a Hopf-curve point (issue 15)
+    f"{_DENSE}:hopf_bordered": _one(NEW_F8_2, F8_2, F8, F8_2, F8_2),
+    f"{_DENSE}:derivative_points": _one("void", F8_1, F8_2, F8_2, I8, F8_1, F8, F8_2, F8_1),
+    f"{_DENSE}:hopf_rows": _one("void", F8_2, F8_3, F8_1, F8_2, I8, F8_2, F8_3),
+    f"{_DENSE}:critical_pair": _one(B1, F8_2, F8_2, F8_1, F8_1, F8, C16_2, F8_2, F8_2, F8_1),
+    f"{_DENSE}:first_lyapunov_plane": _one(F8, F8_2, F8, C16_2, F8_2, I8, F8_3, F8_2, F8_1),
 }
 
 

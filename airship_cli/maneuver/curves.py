@@ -29,6 +29,7 @@ from airship_cli.maneuver.problem import (
     ManeuverProblem,
     SecondSlot,
     TrimSpec,
+    _columns_in_domain,
     build_problem,
     trim_spec,
     two_parameter_residual,
@@ -119,6 +120,7 @@ def two_parameter_problem(mp: ManeuverProblem, second: SecondParameter) -> TwoPa
     directional = None if jacobian is None else _directional_complex_step(residual)
     if spec is not None:  # the compiled trim equations: one kernel call each
         jacobian, value_and_jacobian = _compiled_jacobians(spec)
+        directional = _compiled_directional(spec)
     return TwoParameterProblem(residual=residual, n_unknowns=problem.n_unknowns, n_states=problem.n_states,
                                jacobian=jacobian, value_and_jacobian=value_and_jacobian, directional=directional,
                                batched=problem.batched, batched_jacobian=jacobian is not None,
@@ -174,6 +176,28 @@ def _compiled_jacobians(spec: TrimSpec):
         return point(pv, base, slots, rows, u, p1, p2), jac(pv, base, slots, rows, u, p1, p2, M)
 
     return jacobian, value_and_jacobian
+
+
+def _compiled_directional(spec: TrimSpec):
+    """:func:`_directional_complex_step` of the compiled trim equations by one call of
+    ``te.trim_columns`` on the packed complex columns [u + i·h·v, p1, p2] (the same numbers)."""
+    pv, base, slots, rows = spec.pv, spec.base, spec.slots, spec.rows
+    columns = te.trim_columns
+    M = slots.size
+    N = M - 2
+
+    def directional(u, p1, p2, v):
+        P = np.empty((M, u.shape[1]), dtype=complex)
+        P.real[:N], P.imag[:N] = u, COMPLEX_STEP * v
+        P[N], P[N + 1] = p1, p2
+        out = np.empty((N, u.shape[1]), dtype=complex)
+        try:
+            columns(pv, base, slots, rows, P, out)
+        except ZeroDivisionError:
+            _columns_in_domain(lambda Pj, oj: columns(pv, base, slots, rows, Pj, oj), P, out)
+        return out.imag / COMPLEX_STEP
+
+    return directional
 
 
 def _directional_complex_step(residual):

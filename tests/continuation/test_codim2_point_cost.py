@@ -226,7 +226,7 @@ def test_hopf_bordered_solution_solves_both_bordered_systems():
     x, y = np.linalg.solve(M, rhs), np.linalg.solve(M.T, rhs)
     assert np.allclose(sol.V, x[:n], rtol=0, atol=1e-13) and np.allclose(sol.G, x[n:], rtol=0, atol=1e-13)
     assert np.allclose(sol.W, y[:n], rtol=0, atol=1e-13)
-    assert np.array_equal(sol.A2, np.einsum("ij,jk->ik", A, A) + kappa * np.eye(n))
+    assert sol.a2_max == pytest.approx(np.abs(A @ A + kappa * np.eye(n)).max(), rel=1e-14)
 
 
 def test_curve_bound_events_are_events_on_an_unknown_tested_with_the_others_at_once():

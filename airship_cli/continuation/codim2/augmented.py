@@ -55,59 +55,62 @@ class AugmentedSystem:
         """compute() memoised on ``key`` or its bytes (the last few points)."""
         k = key if isinstance(key, bytes) else key.tobytes()
         hit = self._cache.get(k)
-        if hit is None:
-            hit = compute()
-            self._cache[k] = hit
-            if len(self._cache) > _CACHE:
-                self._cache.popitem(last=False)
-        return hit
+        return self.store(k, compute()) if hit is None else hit
+
+    def store(self, key: bytes, value):
+        """``value`` memoised on ``key`` (the last few points); returns it."""
+        self._cache[key] = value
+        if len(self._cache) > _CACHE:
+            self._cache.popitem(last=False)
+        return value
 
     def clear(self) -> None:
         """Forget cached values (after the borders change)."""
         self._cache.clear()
 
-    def jacobian_derivatives(self, X: np.ndarray, vectors: list[np.ndarray]) -> list[np.ndarray]:
-        """(∂/∂ε) J(X + ε v̂) for each u-vector v (v̂ = [v, 0, 0]): the (N, N + 2) arrays whose
-        column j is ∂(F_u v)/∂X_j. Central differences of Jacobians, all in one batched call."""
-        ev, N = self.ev, self.N
-        vecs = np.array(vectors)  # (k, N)
+    def jacobian_derivatives(self, X: np.ndarray, vectors) -> np.ndarray:
+        """(∂/∂ε) J(X + ε v̂) for each u-vector v (v̂ = [v, 0, 0]; ``vectors`` (k, N)): the
+        (k, N, N + 2) array whose [r, :, j] is ∂(F_u v_r)/∂X_j. Central differences of Jacobians,
+        all in one batched call."""
+        N = self.N
+        vecs = np.asarray(vectors, dtype=float)  # (k, N)
         eps = self._steps(X, vecs, self._delta)
         d = vecs * eps[:, None]
         cols = np.empty((2 * len(vecs), X.shape[0]))  # X ± d alternately, transposed below
         cols[:] = X
         cols[0::2, :N] += d
         cols[1::2, :N] -= d
-        Js = ev.jacobians(cols.T)
-        return list((Js[0::2] - Js[1::2]) / (2.0 * eps[:, None, None]))
+        Js = self.ev.jacobians(cols.T)
+        return (Js[0::2] - Js[1::2]) / (2.0 * eps[:, None, None])
 
     def _steps(self, X: np.ndarray, vecs: np.ndarray, delta: float) -> np.ndarray:
-        """The step along each row of ``vecs``: ``delta`` relative to the scale of each component."""
-        size = (np.abs(vecs) / (np.abs(X[:self.N]) + self.ev.scale[:self.N])).max(axis=1)
+        """The step along each row of ``vecs``: ``delta`` relative to the scale of each component
+        (1 for a zero row)."""
+        weight = np.abs(X[:vecs.shape[1]])
+        weight += self.ev.scale[:vecs.shape[1]]
+        size = (np.abs(vecs) / weight).max(axis=1)
         zero = size == 0.0
         return delta / size if not zero.any() else np.where(zero, 1.0, delta / np.where(zero, 1.0, size))
 
-    def second_derivative_product(self, X: np.ndarray, J: np.ndarray, directions: list[np.ndarray],
-                                  y: np.ndarray) -> np.ndarray:
+    def second_derivative_product(self, X: np.ndarray, J: np.ndarray, directions, y: np.ndarray) -> np.ndarray:
         """Σ_c (∂²/∂ε²) A(X + ε ĉ) y over the state vectors c of ``directions`` (A the state block,
         y complex allowed): second differences about A y = J[:n, :n] y of the products A(X ± δ ĉ) y,
         δ = :data:`SECOND_STEP` relative to the scale of each component (for exact Jacobians:
         error O(δ²) + O(ε/δ²)), all products in one call."""
-        ev, N, n = self.ev, self.N, self.n
+        N, n = self.N, self.n
         k = len(directions)
         C = np.array(directions)  # (k, n)
-        size = (np.abs(C) / (np.abs(X[:n]) + ev.scale[:n])).max(axis=1)
-        eps = np.where(size == 0.0, 1.0, SECOND_STEP / np.where(size == 0.0, 1.0, size))
-        d = (C * eps[:, None]).T  # (n, k)
+        eps = self._steps(X, C, SECOND_STEP)
+        d = C * eps[:, None]  # (k, n)
         # columns: per direction X + δc twice, X − δc twice (along Re y, Im y at each point)
-        points = np.repeat(X[:, None], 4 * k, axis=1)
-        points[:n, 0::4] += d
-        points[:n, 1::4] += d
-        points[:n, 2::4] -= d
-        points[:n, 3::4] -= d
-        V = np.zeros((N, 4 * k))
-        V[:n, 0::2] = y.real[:, None]
-        V[:n, 1::2] = y.imag[:, None]
-        P = ev.directional(points, V)[:n]
+        points = np.empty((4 * k, X.shape[0]))
+        points[:] = X
+        for r, sign in enumerate((1.0, 1.0, -1.0, -1.0)):
+            points[r::4, :n] += sign * d
+        V = np.zeros((4 * k, N))
+        V[0::2, :n] = y.real
+        V[1::2, :n] = y.imag
+        P = self.ev.directional(points.T, V.T)[:n]
         P = P[:, 0::2] + 1j * P[:, 1::2]  # (n, 2k): A(X + δc) y, A(X − δc) y for each c
         Ay = J[:n, :n] @ y
         return ((P[:, 0::2] + P[:, 1::2] - 2.0 * Ay[:, None]) / (eps * eps)).sum(axis=1)

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import lapack
 
-_dgetrf, _dgetrs, _dgetri = lapack.dgetrf, lapack.dgetrs, lapack.dgetri
+_dgetrf, _dgetrs = lapack.dgetrf, lapack.dgetrs
 
 
 @dataclass
@@ -28,12 +28,22 @@ class FoldSolution:
     g: float
 
 
-@dataclass
 class HopfSolution:
-    V: np.ndarray  # (n, 2)
-    W: np.ndarray  # (n, 2)
-    G: np.ndarray  # (2, 2)
-    A2: np.ndarray  # A² + κ I
+    """V (n, 2) and G (2, 2) of M [V; G] = [0; I₂], W (n, 2) of Mᵀ [W; H] = [0; I₂] and
+    ``a2_max`` = max |A² + κI|: views of the packed ``VW`` of :func:`.dense.hopf_bordered`."""
+
+    __slots__ = ("V", "W", "G", "a2_max", "VW", "n")
+
+    def __init__(self, VW: np.ndarray, n: int) -> None:
+        self.VW, self.n = VW, n
+        self.V, self.W, self.G, self.a2_max = VW[:n, :2], VW[:n, 2:4], VW[n:, :2], float(VW[n, 2])
+
+    def orthonormal_borders(self) -> tuple[np.ndarray, np.ndarray]:
+        """(:func:`orthonormal` of W, of V): the next borders B, C."""
+        VW, n = self.VW, self.n
+        if VW[n + 1, 3] != 0.0:
+            return orthonormal(self.W), orthonormal(self.V)
+        return VW[:n, 4:6].copy(), VW[:n, 6:8].copy()
 
 
 def fold_solve(Fu: np.ndarray, b: np.ndarray, c: np.ndarray) -> FoldSolution:
@@ -49,19 +59,26 @@ def fold_solve(Fu: np.ndarray, b: np.ndarray, c: np.ndarray) -> FoldSolution:
 
 
 def hopf_solve(A: np.ndarray, kappa: float, B: np.ndarray, C: np.ndarray) -> HopfSolution:
-    """V, G from the last two columns and W from the last two rows of M⁻¹ (one LU and one
-    inversion of the (n+2)² matrix: fewer LAPACK calls than four solves, the same numbers to
-    rounding)."""
+    """V, G and W of the bordered A² + κI by one compiled call (LU with partial pivoting: LAPACK's
+    numbers to rounding, without tens of small numpy and LAPACK calls); LinAlgError where singular."""
     n = A.shape[0]
-    A2 = np.einsum("ij,jk->ik", A, A)  # not BLAS: threaded gemm on an 8×8 costs ms under load
-    A2.flat[::n + 1] += kappa
-    M = np.empty((n + 2, n + 2))
-    M[:n, :n], M[:n, n:], M[n:, :n], M[n:, n:] = A2, B, C.T, 0.0
-    lu, piv = _factor(M)
-    inv, info = _dgetri(lu, piv)
-    if info != 0:
+    VW = (_DENSE or _dense()).hopf_bordered(A, float(kappa), B, C)
+    if VW[n + 1, 2] != 0.0:
         raise np.linalg.LinAlgError("singular bordered matrix")
-    return HopfSolution(inv[:n, n:], inv[n:, :n].T, inv[n:, n:], A2)
+    return HopfSolution(VW, n)
+
+
+_DENSE = None
+
+
+def _dense():
+    """:mod:`.dense`, imported with the first Hopf curve (its kernels compiled or loaded then)."""
+    global _DENSE
+    if _DENSE is None:
+        from . import dense
+
+        _DENSE = dense
+    return _DENSE
 
 
 def _factor(M: np.ndarray):

@@ -18,8 +18,8 @@ import numpy as np
 from ..normal_form import first_lyapunov
 from ..settings import Event
 from . import spectrum
-from .augmented import AugmentedSystem
-from .bordered import HopfSolution, hopf_borders, hopf_solve, orthonormal
+from .augmented import SECOND_STEP, AugmentedSystem
+from .bordered import HopfSolution, _dense, hopf_borders, hopf_solve
 from .coefficients import hopf_terms
 from .forms import MultilinearForms, StateForms
 from .plane import first_lyapunov_in_plane, plane_eigenvectors
@@ -43,18 +43,20 @@ class RestSpectrumEvent(Event):
         return float(self.of_rest(self.system.recorded_rest(rec))) - self.value
 
 OFF_CURVE_TOL = 1e-6
+_F64 = np.float64
 
 
 @dataclass
 class PlaneDerivatives:
     """At a point: the derivatives (n, N + 2) of the state rows of J along v_j (``D_v``) and A v_j
-    (``D_av``) for the columns ``cols`` of V; ``E`` = [v_j, A v_j] of the first, spanning the
-    critical plane."""
+    (``D_av``) for the columns ``cols`` of V (arrays (len(cols), n, N + 2)); ``E`` = [v_j, A v_j] of
+    the first, spanning the critical plane; ``AV`` = A V."""
 
     cols: tuple[int, ...]
     E: np.ndarray
-    D_v: list[np.ndarray]
-    D_av: list[np.ndarray]
+    D_v: np.ndarray
+    D_av: np.ndarray
+    AV: np.ndarray
 
 
 @dataclass
@@ -68,14 +70,13 @@ class HopfPoint:
     F: np.ndarray
     J: np.ndarray
     sol: HopfSolution
+    A: np.ndarray
     vectors: tuple[np.ndarray, np.ndarray] | None = None
     jet: PlaneDerivatives | None = None
     l1: float | None = None
     rest: np.ndarray | None = None
-
-    @property
-    def A(self) -> np.ndarray:
-        return self.J[:self.sol.V.shape[0], :self.sol.V.shape[0]]
+    ATW: np.ndarray | None = None  # Aᵀ W
+    DE: np.ndarray | None = None   # (2, n, n): the state block's derivatives along v_j, A v_j
 
 
 class HopfSystem(AugmentedSystem):
@@ -99,6 +100,7 @@ class HopfSystem(AugmentedSystem):
         self.B, self.C = hopf_borders(A, omega * omega)
         self.entries = ENTRIES[0], ENTRIES[2]
         self.last_l1 = 0.0
+        self._columns: dict = {}
         # l1 from the Jacobian's derivatives needs Jacobians exact to rounding (second differences)
         self._l1_in_plane = ev.exact_jacobian and ev.problem.derivative is None
         self.entries = self._best_entries(np.append(X0[:-1], omega * omega), float(X0[-1]))
@@ -112,11 +114,14 @@ class HopfSystem(AugmentedSystem):
 
     def at(self, U: np.ndarray, p2: float) -> HopfPoint:
         """The :class:`HopfPoint` of (U, p2), cached."""
-        def compute():
+        key = U.tobytes() + _F64(p2).tobytes()
+        pt = self._cache.get(key)
+        if pt is None:
             X, kappa = self.X2(U, p2), float(U[-1])
             F, J = self.ev.f_and_jacobian(X)
-            return HopfPoint(X, kappa, F, J, hopf_solve(J[:self.n, :self.n], kappa, self.B, self.C))
-        return self.cached(U.tobytes() + np.float64(p2).tobytes(), compute)
+            A = J[:self.n, :self.n]
+            pt = self.store(key, HopfPoint(X, kappa, F, J, hopf_solve(A, kappa, self.B, self.C), A))
+        return pt
 
     def point(self, X: np.ndarray, kappa: float) -> tuple[np.ndarray, HopfSolution]:
         pt = self.at(np.append(X[:-1], kappa), float(X[-1]))
@@ -131,44 +136,74 @@ class HopfSystem(AugmentedSystem):
         return out
 
     def jacobian(self, U: np.ndarray, p2: float) -> np.ndarray:
-        return self._full_jacobian(U, p2, self.entries)
+        (_, j), (_, k) = self.entries
+        if j != k:
+            return self._full_jacobian(U, p2, self.entries)
+        return self._column_jacobian(self.at(U, p2), j)
+
+    def _column_jacobian(self, pt: HopfPoint, j: int) -> np.ndarray:
+        """The Jacobian with the equations g_0j, g_1j (one column j of G) by two compiled calls
+        around the one batched call of the model's Jacobians along v_j and A v_j; the state
+        block's derivatives kept for l1 (``pt.DE``)."""
+        N, n = self.N, self.n
+        dense = _dense()
+        cols, eps = np.empty((N + 2, 4)), np.empty(2)
+        dense.derivative_points(pt.X, pt.A, pt.sol.VW, j, self.ev.scale, self._delta, cols, eps)
+        Js = self.ev.jacobians(cols)
+        out, pt.DE = np.empty((N + 2, N + 3)), np.empty((2, n, n))
+        dense.hopf_rows(pt.J, Js, eps, pt.sol.VW, j, out, pt.DE)
+        return out
 
     # -- the critical plane ----------------------------------------------------------------
     def _vectors(self, pt: HopfPoint):
         """(q, p) of the critical pair from the planes of V and W, or None (κ ≤ 0, degenerate)."""
         if pt.vectors is None and pt.kappa > 0.0:
+            jet = self._derivatives(pt, self.entries)
             try:
-                pt.vectors = plane_eigenvectors(pt.A, pt.sol.V, pt.sol.W)
+                pt.vectors = plane_eigenvectors(pt.A, pt.sol.V, pt.sol.W, jet.AV, self._atw(pt))
             except np.linalg.LinAlgError:
                 pt.vectors = None
         return pt.vectors
 
     def _derivatives(self, pt: HopfPoint, entries) -> PlaneDerivatives:
         """A's derivatives along v_j and A v_j for the columns j of ``entries``: one batched call."""
-        cols = tuple(sorted({j for _, j in entries}))
+        cols = self._columns.get(entries)
+        if cols is None:
+            cols = self._columns[entries] = tuple(sorted({j for _, j in entries}))
         if pt.jet is not None and pt.jet.cols == cols:
             return pt.jet
-        n, N = self.n, self.N
-        A, V = pt.A, pt.sol.V
-        vecs = [V[:, j] for j in cols] + [A @ V[:, j] for j in cols]
-        padded = np.zeros((len(vecs), N))
-        padded[:, :n] = vecs
-        Ds = [D[:n] for D in self.jacobian_derivatives(pt.X, list(padded))]
-        m = len(cols)
-        pt.jet = PlaneDerivatives(cols, np.column_stack([vecs[0], vecs[m]]), Ds[:m], Ds[m:])
+        n, m = self.n, len(cols)
+        V = pt.sol.V
+        AV = pt.A @ V
+        padded = np.zeros((2 * m, self.N))
+        padded[:m, :n] = V[:, cols].T
+        padded[m:, :n] = AV[:, cols].T
+        Ds = self.jacobian_derivatives(pt.X, padded)[:, :n]
+        pt.jet = PlaneDerivatives(cols, np.column_stack([V[:, cols[0]], AV[:, cols[0]]]), Ds[:m], Ds[m:], AV)
         return pt.jet
+
+    @staticmethod
+    def _atw(pt: HopfPoint) -> np.ndarray:
+        if pt.ATW is None:
+            pt.ATW = pt.A.T @ pt.sol.W
+        return pt.ATW
 
     def _g_rows(self, pt: HopfPoint, entries) -> np.ndarray:
         """∂g_ij/∂[u, p1, p2, κ] = −[w_iᵀ A_z (A v_j) + (Aᵀw_i)ᵀ A_z v_j, w_iᵀ v_j] for each entry,
         (len(entries), N + 3)."""
-        N, A, sol = self.N, pt.A, pt.sol
+        N, sol = self.N, pt.sol
         jet = self._derivatives(pt, entries)
+        W, ATW = sol.W, self._atw(pt)
         rows = np.empty((len(entries), N + 3))
+        if len(jet.cols) == 1:  # one column j of G (the curve's equations): both rows at once
+            i = [e[0] for e in entries]
+            rows[:, :N + 2] = -(W[:, i].T @ jet.D_av[0] + ATW[:, i].T @ jet.D_v[0])
+            rows[:, N + 2] = -(W[:, i].T @ sol.V[:, jet.cols[0]])
+            return rows
         for r, (i, j) in enumerate(entries):
-            w = sol.W[:, i]
             k = jet.cols.index(j)
-            rows[r, :N + 2] = -(w @ jet.D_av[k] + (A.T @ w) @ jet.D_v[k])
-            rows[r, N + 2] = -float(w @ sol.V[:, j])
+            rows[r, :N + 2] = -(W[:, i] @ jet.D_av[k] + ATW[:, i] @ jet.D_v[k])
+            rows[r, N + 2] = -float(W[:, i] @ sol.V[:, j])
         return rows
 
     def _full_jacobian(self, U: np.ndarray, p2: float, entries) -> np.ndarray:
@@ -193,8 +228,7 @@ class HopfSystem(AugmentedSystem):
         return best
 
     def adapt(self, U: np.ndarray, p2: float) -> None:
-        sol = self.at(U, p2).sol
-        self.B, self.C = orthonormal(sol.W), orthonormal(sol.V)
+        self.B, self.C = self.at(U, p2).sol.orthonormal_borders()
         self.clear()
 
     # -- codimension-2 test functions ----------------------------------------------------
@@ -203,9 +237,9 @@ class HopfSystem(AugmentedSystem):
         where the continuation has left the Hopf set (rank n − 2) for a spurious branch on which only
         the chosen two entries vanish (they can meet at a BT point)."""
         sol = self.at(U, p2).sol
-        unused = [abs(sol.G[i, j]) for i, j in ENTRIES if (i, j) not in self.entries]
-        scale = max(1.0, float(np.max(np.abs(sol.A2))))
-        return max(unused) / scale - OFF_CURVE_TOL
+        G = sol.G.tolist()
+        unused = [abs(G[i][j]) for i, j in ENTRIES if (i, j) not in self.entries]
+        return max(unused) / max(1.0, sol.a2_max) - OFF_CURVE_TOL
 
     def state_matrix(self, U: np.ndarray, p2: float) -> np.ndarray:
         return self.at(U, p2).A
@@ -262,10 +296,29 @@ class HopfSystem(AugmentedSystem):
         self.last_l1 = pt.l1
         return pt.l1
 
+    def _column_lyapunov(self, pt: HopfPoint, j: int, omega: float) -> float | None:
+        """l1 in the plane by two compiled calls around the one call of the eight Jacobian-vector
+        products (:meth:`second_derivative_product`), or None where the planes hold no complex pair."""
+        N, n = self.N, self.n
+        dense = _dense()
+        qp, points, dirs, eps = np.empty((2, n), dtype=complex), np.empty((N + 2, 8)), np.empty((N, 8)), np.empty(2)
+        if not dense.critical_pair(pt.A, pt.sol.VW, pt.X, self.ev.scale, SECOND_STEP, qp, points, dirs, eps):
+            return None
+        if pt.DE is None:
+            self._column_jacobian(pt, j)
+        P = self.ev.directional(points, dirs)
+        return float(dense.first_lyapunov_plane(pt.A, omega, qp, pt.sol.VW, j, pt.DE, P[:n], eps))
+
     def _first_lyapunov(self, pt: HopfPoint) -> float:
         omega = float(np.sqrt(pt.kappa))
         if self.ev.problem.derivative is not None:
             return hopf_terms(pt.A, omega, StateForms(MultilinearForms(self.ev, pt.X), self.n)).l1
+        (_, j), (_, k) = self.entries
+        if self._l1_in_plane and j == k:
+            value = self._column_lyapunov(pt, j, omega)
+            if value is not None:
+                return value
+            return first_lyapunov(self.ev, pt.X, pt.A, omega)
         vectors = self._vectors(pt) if self._l1_in_plane else None
         if vectors is None:
             return first_lyapunov(self.ev, pt.X, pt.A, omega)
@@ -273,5 +326,5 @@ class HopfSystem(AugmentedSystem):
         jet = self._derivatives(pt, self.entries)
         n = self.n
         DE = (jet.D_v[0][:, :n], jet.D_av[0][:, :n])
-        c_qqqbar = self.second_derivative_product(pt.X, pt.J, [q.real, q.imag], q)  # (C_aa + C_bb) q
+        c_qqqbar = self.second_derivative_product(pt.X, pt.J, (q.real, q.imag), q)  # (C_aa + C_bb) q
         return first_lyapunov_in_plane(pt.A, omega, q, p, jet.E, DE, c_qqqbar)

@@ -66,12 +66,14 @@ def _eigenvector_in_plane(V: np.ndarray, AV: np.ndarray, conjugate: bool):
     return mu, V[:, 0] * c[0] + V[:, 1] * c[1]
 
 
-def plane_eigenvectors(A: np.ndarray, V: np.ndarray, W: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+def plane_eigenvectors(A: np.ndarray, V: np.ndarray, W: np.ndarray, AV: np.ndarray | None = None,
+                       ATW: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray] | None:
     """(q, p) with A q = iω q, Aᵀ p = −iω p, ⟨q, q⟩ = 1, p̄ᵀq = 1 and aᵀb = 0 for q = a + ib,
-    from the invariant planes spanned by V (of A) and W (of Aᵀ); None when the restriction of A
-    has no complex pair there (off the Hopf set, a neutral saddle)."""
-    right = _eigenvector_in_plane(V, A @ V, False)
-    left = _eigenvector_in_plane(W, A.T @ W, True)
+    from the invariant planes spanned by V (of A) and W (of Aᵀ) (``AV`` = A V and ``ATW`` = AᵀW
+    where known); None when the restriction of A has no complex pair there (off the Hopf set, a
+    neutral saddle)."""
+    right = _eigenvector_in_plane(V, A @ V if AV is None else AV, False)
+    left = _eigenvector_in_plane(W, A.T @ W if ATW is None else ATW, True)
     if right is None or left is None:
         return None
     q, p = right[1], left[1]

@@ -3,8 +3,6 @@ its critical eigenvalues, and symmetric products of it (real, continuous in the 
 
 from __future__ import annotations
 
-from functools import cache
-
 import numpy as np
 
 
@@ -16,25 +14,29 @@ def rest(A: np.ndarray, kappa: float, count: int = 2) -> np.ndarray:
 
 def rest_of(mu: np.ndarray, kappa: float, count: int = 2) -> np.ndarray:
     """:func:`rest` from the eigenvalues ``mu`` of A (e.g. the engine's, at an analysed point)."""
-    order = np.argsort(np.abs(mu * mu + kappa), kind="stable")
-    return mu[order[count:]]
+    values = mu.tolist()   # a few numbers: sorted in Python (stable, as numpy's stable argsort)
+    order = sorted(range(len(values)), key=lambda i: abs(values[i] * values[i] + kappa))
+    return np.array([values[i] for i in order[count:]], dtype=complex)
 
 
 def rest_product(mu: np.ndarray) -> float:
-    return float(np.real(np.prod(mu))) if mu.size else 1.0
-
-
-@cache
-def _pairs(size: int) -> tuple[np.ndarray, np.ndarray]:
-    return np.triu_indices(size, 1)
+    """∏ μ (real part): on a few Python complex numbers, the products in numpy's order."""
+    out = 1.0 + 0.0j
+    for z in mu.tolist():
+        out *= z
+    return out.real
 
 
 def pair_sum_product(mu: np.ndarray) -> float:
     """∏_{i<j} (μi + μj), the determinant of the bialternate product of the rest."""
     if mu.size < 2:
         return 1.0
-    i, j = _pairs(mu.size)
-    return float(np.real(np.prod(mu[i] + mu[j])))
+    values = mu.tolist()
+    out = 1.0 + 0.0j
+    for i, a in enumerate(values):   # the pairs in the order of numpy's triu_indices
+        for b in values[i + 1:]:
+            out *= a + b
+    return out.real
 
 
 def has_complex_pair_on_axis(mu: np.ndarray, tol: float) -> tuple[bool, float]:
