@@ -174,10 +174,10 @@ def _default_output(paths: list[Path]) -> Path:
     return Path(paths[0].stem) if len(paths) == 1 else Path("batch")
 
 
-def _check(console: Console, report, expected_path: Path) -> int:
-    from airship_cli.batch.expected import check_report, load_expected
+def _check(console: Console, report, expected: dict, expected_path: Path) -> int:
+    from airship_cli.batch.expected import check_report
 
-    problems = check_report(report, load_expected(expected_path))
+    problems = check_report(report, expected)
     for name, found in problems.items():
         for problem in found:
             console.print(styled("bold red", "check failed:", f" {name}: {problem}"))
@@ -225,7 +225,7 @@ def batch_command(
     summary.h5. A re-run skips tasks whose complete result exists and was made from the same inputs
     (tool version, scenario text, vehicle file, the scenarios and result files a flight uses)."""
     from airship_cli.batch import TlsFiles, plan_batch, run_batch
-    from airship_cli.batch.expected import expected_from_report
+    from airship_cli.batch.expected import expected_from_report, load_expected
     from airship_cli.batch.expected import write_expected as write_entries
     from airship_cli.results.atomic import check_output
     from airship_cli.scenario.callables import CodePolicy, code_policy
@@ -238,6 +238,7 @@ def batch_command(
     tls = None if tls_ca_file is None else TlsFiles(tls_ca_file, tls_cert, tls_key)
     if write_expected is not None:  # a bad or existing target is told before the batch runs, not after
         check_output(write_expected, overwrite)
+    expected = load_expected(check) if check is not None else None   # a missing --check file too
     with code_policy(CodePolicy.REFUSE if no_code else CodePolicy.IMPORT):
         plan = plan_batch(list(inputs))
     target = output if output is not None else _default_output(list(inputs))
@@ -254,7 +255,7 @@ def batch_command(
             console.print(envelope_table(report))
         elif plan.sweep_keys and rows:
             console.print(sweep_points_table(report))
-    n_mismatch = _check(console, report, check) if check is not None else 0
+    n_mismatch = _check(console, report, expected, check) if check is not None and expected is not None else 0
     if write_expected is not None:
         written = write_entries(expected_from_report(report), write_expected, overwrite=overwrite)
         console.print(f"wrote {written} ({len(report.digests)} scenario(s))")

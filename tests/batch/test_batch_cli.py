@@ -53,3 +53,13 @@ def test_check_and_write_expected(tmp_path, scheduler):
     expected.write_text(expected.read_text().replace("lorenz_sweep__sigma=12:", "renamed:"))
     bad = invoke(*common, "--check", str(expected))
     assert bad.exit_code == 1 and "lorenz_sweep__sigma=12: no entry" in bad.output
+
+
+def test_a_missing_check_file_is_refused_before_any_task_runs(tmp_path):
+    """New-user trial 6: `--check nope.yaml` ran every task and only then said the file was not found."""
+    sweep = write_sweep(tmp_path, "model.parameters.sigma: [10, 12]")
+    missing = tmp_path / "nope.yaml"
+    res = invoke(str(sweep), "-o", str(tmp_path / "out"), "--check", str(missing))
+    assert res.exit_code == 2, res.output
+    assert "expected-results file not found" in res.output and str(missing) in res.output.replace("\n", "")
+    assert not (tmp_path / "out").exists()   # nothing ran, nothing written
