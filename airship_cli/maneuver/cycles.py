@@ -155,22 +155,34 @@ def _equilibrium_problem(mp: ManeuverProblem, cycle_problem: CycleProblem) -> Pr
                    unknown_scales=cycle_problem.state_scales, parameter_scale=mp.problem.parameter_scale)
 
 
+# The open-loop equilibria are drawn under the cycles: at least this many steps across the cycles' parameter
+# span (their steps bounded by span / this: the stability changes within 2 % of the span of the Hopf point
+# that ends the cycles); cheap (8 states: ~0.25 ms a point), so up to EQUILIBRIA_MAX_POINTS a direction.
+EQUILIBRIA_PER_CYCLES = 50
+EQUILIBRIA_MAX_POINTS = 2000
+
+
 def open_loop_equilibria(mp: ManeuverProblem, hopf: SpecialPointRecord,
-                         settings: CycleSettings | None = None, max_points: int = 300) -> OpenLoopEquilibria:
+                         settings: CycleSettings | None = None, max_points: int = EQUILIBRIA_MAX_POINTS,
+                         span: float = math.inf) -> OpenLoopEquilibria:
     """The open-loop equilibrium branch through the Hopf record ``hopf`` (controls fixed at the Hopf
-    trim's, only the swept parameter varies), continued both ways within the settings' range."""
+    trim's, only the swept parameter varies), continued both ways within the settings' range (``span``:
+    the parameter span of the cycles drawn over it)."""
     return equilibria_through(mp, hopf.controls, np.asarray(hopf.states, dtype=float), hopf.parameter, settings,
-                              max_points)
+                              max_points, span)
 
 
 def equilibria_through(mp: ManeuverProblem, controls, x0, lam0: float, settings: CycleSettings | None = None,
-                       max_points: int = 300) -> OpenLoopEquilibria:
+                       max_points: int = EQUILIBRIA_MAX_POINTS, span: float = math.inf) -> OpenLoopEquilibria:
     """The equilibrium branch at the fixed ``controls`` through the equilibrium nearest ``x0`` at
-    ``lam0`` (corrected there first), continued both ways within the settings' range; an airship's
-    ends at the edge of the model's domain, as the trim branches do (V = 0.5 m/s, an angle at 90°)."""
+    ``lam0`` (corrected there first), continued both ways within the settings' range, with steps of at
+    most ``span`` / EQUILIBRIA_PER_CYCLES; an airship's ends at the edge of
+    the model's domain, as the trim branches do (V = 0.5 m/s, an angle at 90°)."""
     cs = settings or CycleSettings()
     events = (domain_event(),) if mp.layout is not None else ()
-    st = ContinuationSettings(initial_step=cs.initial_step, min_step=cs.min_step, max_step=cs.max_step,
+    finest = span / EQUILIBRIA_PER_CYCLES if math.isfinite(span) and span > 0 else math.inf
+    max_step = max(min(cs.max_step, finest), cs.min_step)
+    st = ContinuationSettings(initial_step=min(cs.initial_step, max_step), min_step=cs.min_step, max_step=max_step,
                               max_points=max_points, parameter_min=cs.parameter_min,
                               parameter_max=cs.parameter_max, detectors=(FOLD,), compute_lyapunov=False,
                               events=events)
@@ -216,7 +228,12 @@ def follow_cycles(mp: ManeuverProblem, result: ContinuationResult, ref: str, nam
                           output_units=output_units(mp, cycles.output_names), branch=cycles,
                           control_names=tuple(branch.control_names), control_units=tuple(branch.control_units),
                           controls=controls.reshape(len(cycles), len(branch.control_names)),
-                          equilibria=open_loop_equilibria(mp, hopf, settings))
+                          equilibria=open_loop_equilibria(mp, hopf, settings, span=_span(cycles.parameter)))
+
+
+def _span(parameter) -> float:
+    values = np.asarray(parameter, dtype=float)
+    return float(np.ptp(values)) if values.size > 1 else math.inf
 
 
 def cycles_from_trajectory(mp: ManeuverProblem, controls, lam: float, t, states,
@@ -397,6 +414,6 @@ def _equilibria_inside(mp: ManeuverProblem, controls, cycles: CycleBranch,
     cycle's mean state); None when none is found there."""
     try:
         return equilibria_through(mp, controls, np.mean(cycles.profiles[0], axis=0), float(cycles.parameter[0]),
-                                  settings)
+                                  settings, span=_span(cycles.parameter))
     except (ValueError, ConvergenceError):
         return None

@@ -64,7 +64,7 @@ def test_the_open_loop_equilibria_pass_through_the_hopf_point_with_its_frequency
 
 def test_the_cycles_surround_the_open_loop_equilibria_not_the_constrained_trims(turn):
     mp, result, hopf, eq = turn
-    st = CycleSettings(ntst=40, ncol=4, max_points=12)
+    st = CycleSettings(ntst=40, ncol=4, max_points=12, max_turn_angle=0.5)   # 12 cycles far from the Hopf point
     record = follow_cycles(mp, result, "H1", settings=replace(st, parameter_min=mp.scenario.parameter.minimum,
                                                               parameter_max=mp.scenario.parameter.maximum),
                            offset=math.radians(0.01))
@@ -82,7 +82,7 @@ def test_the_cycles_surround_the_open_loop_equilibria_not_the_constrained_trims(
     # ... while the constrained trims at the same parameter leave them (their throttle varies)
     assert abs(mean[-1] - v_trim[-1]) > 5.0
     assert trims.states[:, V].max() > eq.states[:, V].max() + 5.0
-    assert record.equilibria is not None and len(record.equilibria) == len(eq)
+    assert record.equilibria is not None and len(record.equilibria) > len(eq)   # finer under its cycles
 
 
 def test_the_open_loop_equilibria_read_back_from_hdf5(turn, tmp_path):
@@ -97,3 +97,40 @@ def test_the_open_loop_equilibria_read_back_from_hdf5(turn, tmp_path):
     e = record.equilibria
     for key in ("parameter", "states", "eigenvalues", "stable"):
         np.testing.assert_array_equal(getattr(back, key), getattr(e, key))
+
+
+@pytest.fixture(scope="module")
+def straight_level_cycles():
+    result = run_continuation(load_scenario(ROOT / "scenarios/cycles/straight_level.yaml"))
+    return result.cycles["pendulum"]
+
+
+def test_open_loop_equilibria_are_resolved_under_the_cycles_and_change_stability_at_both_hopf_points(
+        straight_level_cycles):
+    """Last user trial: the cycle figure's equilibria had 5 points in the cycles' window (steps of the
+    whole range, -2 to 25 deg) and changed stability at δe = -0.20 and 1.21 deg, the samples next to the
+    Hopf points. Now at least 50 steps span the cycles, and the stability changes within 2 % of their
+    span of the two Hopf points: the source (0.7835 deg) and the one the cycles shrink onto (where the
+    engine stopped them, -0.874 deg; a complex pair's real part crosses zero there, from the
+    equilibria's own eigenvalues)."""
+    record = straight_level_cycles
+    eq, b = record.equilibria, record.branch
+    span = float(np.ptp(b.parameter))
+    order = np.argsort(eq.parameter)
+    lam, stable = eq.parameter[order], eq.stable[order]
+    window = (lam >= b.parameter.min()) & (lam <= b.parameter.max())
+    assert np.count_nonzero(window) >= 50
+    assert np.max(np.diff(lam[window])) <= span / 50 + 1e-12
+    switches = 0.5 * (lam[1:] + lam[:-1])[stable[1:] != stable[:-1]]
+    source = find_hopf_parameter(record)
+    far = float(b.parameter[-1])
+    pair = np.array([np.max(ev.real[np.abs(ev.imag) > 1e-3]) for ev in eq.eigenvalues[order]])
+    crossing = lam[1:][(pair[1:] > 0) != (pair[:-1] > 0)]
+    assert np.min(np.abs(crossing - far)) <= 0.02 * span
+    for hopf in (source, far):
+        assert np.min(np.abs(switches - hopf)) <= 0.02 * span
+
+
+def find_hopf_parameter(record) -> float:
+    """The cycles' source Hopf point: where their branch starts (offset 0.01 deg from it)."""
+    return float(record.branch.parameter[0]) + math.radians(0.01)
