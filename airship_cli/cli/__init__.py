@@ -58,5 +58,11 @@ __all__ = ["app", "main"]
 
 
 def main(argv: list[str] | None = None) -> None:
-    """Entry point of the ``airship`` console script."""
-    sys.exit(run_app(argv))
+    """Entry point of the ``airship`` console script.
+
+    The command's objects are frozen before the interpreter exits (``gc.freeze``): its shutdown would
+    otherwise scan all of them for cycles once more (20-60 ms), only to free them by reference counts
+    as it does anyway. The command has written and closed its files by then."""
+    code = run_app(argv)
+    gc.freeze()
+    sys.exit(code)

@@ -213,3 +213,15 @@ def test_every_command_is_registered_unless_argv_starts_with_ones_name(argv, mon
     assert _named_command(argv) == expected
     monkeypatch.setenv("_AIRSHIP_COMPLETE", "complete_bash")          # shell completion needs them all
     assert _named_command(argv) is None
+
+
+def test_the_command_line_freezes_its_objects_before_the_interpreter_exits():
+    """The shutdown's last scan for cycles skips what the command built (``gc.freeze`` in ``main``)."""
+    code = ("import atexit, gc, sys\n"
+            "atexit.register(lambda: print('frozen', gc.get_freeze_count()))\n"
+            "from airship_cli.cli import main\n"
+            "main(['--version'])\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=False)
+    assert out.returncode == 0
+    assert out.stdout.splitlines()[0].startswith("airship ")
+    assert int(out.stdout.split("frozen")[1]) > 10_000
