@@ -3,7 +3,8 @@
 - ``amplitude``: for every state that oscillates, the open-loop equilibria the cycles surround
   (same fixed controls, stable solid, unstable dashed; black) against the parameter and the
   cycles' max/min envelope (stable solid, unstable dashed; infeasible cycles grey), with the Hopf
-  point and the LPC/PD/NS points of the cycles; the constrained branch (whose controls vary) faint;
+  point and the LPC/PD/NS points of the cycles; the normal form's predicted amplitude about each
+  cycle's mid-range dotted (cycles from a Hopf point); the constrained branch (whose controls vary) faint;
   a record without equilibria (an older file) draws the constrained trims as before;
 - ``orbits``: a few cycles of the branch in the plane of the two states that oscillate most
   (relative to their range), and the same cycles against time over one period.
@@ -102,6 +103,7 @@ def amplitude_figure(record, trims, title: str) -> Figure:
                     display_values(hopf.states[trim_index], unit), hopf_mark, color=hopf_colour, ms=8,
                     mec="black", mew=0.8, zorder=5)
         frame_window(ax, px_cycles, display_values(np.r_[b.state_max[:, k], b.state_min[:, k]], unit))   # the cycles
+        _predicted(ax, px_cycles, b, k, unit)
         if trim_index is not None and eq is not None:
             _faint(ax, px_trims, display_values(trims.states[:, trim_index], unit))
         ax.set_xlabel(axis_label(b.parameter_name, record.parameter_unit, symbols))
@@ -137,6 +139,9 @@ def _amplitude_handles(record, with_equilibria: bool, hopf, airship: bool) -> li
     if airship or not with_equilibria:   # a generic model's branch is its equilibria: drawn once
         lines.append(Line2D([], [], color=color(0), alpha=1.0 if not with_equilibria else 0.35, lw=LINE_WIDTH,
                             label="constrained trims" + (" (controls vary)" if with_equilibria else "")))
+    if record.branch.normal_form is not None:
+        lines.append(Line2D([], [], color=PREDICTED_COLOR, ls=":", lw=1.4,
+                            label="normal form at the Hopf point: predicted amplitude about each cycle's mid-range"))
     if hopf is not None:
         mark, colour = point_style("H")
         lines.append(Line2D([], [], ls="none", marker=mark, color=colour, mec="black", mew=0.8, ms=8,
@@ -145,6 +150,23 @@ def _amplitude_handles(record, with_equilibria: bool, hopf, airship: bool) -> li
         mark, colour = point_style(kind)
         lines.append(Line2D([], [], ls="none", marker=mark, color=colour, ms=6, label=kind))
     return lines
+
+
+PREDICTED_COLOR = "#9467bd"
+
+
+def _predicted(ax, x, branch, k: int, unit: str) -> None:
+    """The normal form's amplitude of state ``k`` about each cycle's mid-range, dotted over the computed max and
+    min (they meet near the Hopf point, where the prediction holds); within the axes the cycles set."""
+    predicted = branch.predicted_amplitude
+    if predicted is None:
+        return
+    xlim, ylim = ax.get_xlim(), ax.get_ylim()
+    middle = 0.5 * (branch.state_max[:, k] + branch.state_min[:, k])
+    for sign in (1.0, -1.0):
+        ax.plot(x, display_values(middle + sign * predicted[:, k], unit), ":", lw=1.4, color=PREDICTED_COLOR)
+    ax.set_xlim(xlim)
+    ax.set_ylim(ylim)
 
 
 def _faint(ax, x, y) -> None:

@@ -12,6 +12,10 @@ Each group holds, for its N cycles (SI, radians):
 - ``equilibria`` (group, optional): the open-loop equilibria the cycles surround (the same fixed
   controls and parameter, through the Hopf point): ``parameter`` (M,), ``states`` (M, n) with
   names/units, ``eigenvalues`` (M, n) complex (descending real part), ``stable`` (M,);
+- ``predicted_amplitude`` (N, n, optional: cycles from a Hopf point): the normal form's half peak-to-peak
+  amplitude of every state at each cycle's parameter (names/units), 2|z||q| with |z|² = −μ'(λ − λ₀)/(ω l₁)
+  (NaN where it predicts no cycle); attributes ``hopf_parameter`` λ₀, ``frequency`` ω, ``lyapunov`` l₁,
+  ``crossing_speed`` μ'(λ₀), ``eigenvector_modulus`` |q| (each with a ``*_units`` attribute);
 - ``special_points``: ``kind`` (LPC, PD, NS), ``index`` (its row), ``parameter``, ``period``,
   ``converged``, ``multipliers`` (K, n).
 Group attributes: ``source`` (the Hopf point, e.g. ``main:H1``), ``stop_reason``, ``message``,
@@ -25,7 +29,7 @@ from __future__ import annotations
 import h5py
 import numpy as np
 
-from airship_cli.continuation.periodic import CycleBranch, CycleSpecialPoint, CycleStopReason
+from airship_cli.continuation.periodic import CycleBranch, CycleSpecialPoint, CycleStopReason, HopfNormalForm
 from airship_cli.results.h5io import Corrupt, dataset, read_named, strings, text_list, write_named, write_strings
 from airship_cli.results.records_curves import ManeuverCycles, OpenLoopEquilibria
 
@@ -67,6 +71,33 @@ def write_cycle_branch(group: h5py.Group, record: ManeuverCycles) -> None:
     _write_points(group.create_group("special_points"), record)
     if record.equilibria is not None:
         _write_equilibria(group.create_group("equilibria"), record)
+    if b.normal_form is not None:
+        _write_normal_form(group, record)
+
+
+NORMAL_FORM = "predicted_amplitude"
+
+
+def _write_normal_form(group: h5py.Group, record: ManeuverCycles) -> None:
+    """The normal form's amplitude prediction at each cycle's parameter, with its coefficients as attributes."""
+    b, nf = record.branch, record.branch.normal_form
+    ds = write_named(group, NORMAL_FORM, b.predicted_amplitude, b.state_names, record.state_units)
+    ds.attrs["hopf_parameter"] = nf.parameter
+    ds.attrs["hopf_parameter_units"] = record.parameter_unit
+    ds.attrs["frequency"], ds.attrs["frequency_units"] = nf.frequency, "rad/s"
+    ds.attrs["lyapunov"], ds.attrs["lyapunov_units"] = nf.lyapunov, "1"
+    ds.attrs["crossing_speed"] = nf.crossing_speed
+    ds.attrs["crossing_speed_units"] = f"1/s per {record.parameter_unit}"
+    ds.attrs["eigenvector_modulus"] = np.asarray(nf.eigenvector_modulus, dtype=float)
+
+
+def _read_normal_form(group: h5py.Group) -> HopfNormalForm | None:
+    """The stored normal form (None in a file written before it was stored, or for cycles not from a Hopf point)."""
+    if NORMAL_FORM not in group:
+        return None
+    a = dataset(group, NORMAL_FORM).attrs
+    return HopfNormalForm(float(a["hopf_parameter"]), float(a["frequency"]), float(a["lyapunov"]),
+                          float(a["crossing_speed"]), np.asarray(a["eigenvector_modulus"], dtype=float))
 
 
 def _write_equilibria(eq: h5py.Group, record: ManeuverCycles) -> None:
@@ -133,7 +164,7 @@ def read_cycle_branch(name: str, group: h5py.Group) -> ManeuverCycles:
         special_points=_read_points(group["special_points"]), stop_reason=reason,
         message=str(group.attrs["message"]), state_names=state_names, output_names=onames,
         parameter_name=pnames[0], ntst=int(group.attrs["ntst"]), ncol=int(group.attrs["ncol"]),
-        trivial_tol=float(group.attrs.get("trivial_tol", 1e-8)))
+        trivial_tol=float(group.attrs.get("trivial_tol", 1e-8)), normal_form=_read_normal_form(group))
     controls, cnames, cunits = read_named(group, "controls") if "controls" in group else (np.zeros((N, 0)), (), ())
     return ManeuverCycles(name=name, source=str(group.attrs["source"]), parameter_unit=punits[0],
                           state_units=state_units, output_units=ounits, branch=branch, control_names=cnames,

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import replace
 
 from ..result import SpecialPoint
 from .engine import Progress, run_cycles
@@ -11,7 +12,7 @@ from .problem import CycleProblem
 from .result import CycleBranch
 from .settings import CycleSettings
 from .solver import CyclePoint
-from .start import start_at_hopf, start_from_trajectory
+from .start import normal_form, start_at_hopf, start_from_trajectory
 
 Limits = Mapping[str, tuple[float, float]]
 
@@ -40,8 +41,9 @@ def continue_from_hopf(problem: CycleProblem, x0, lam0: float, omega: float, lya
     d = default_offset(lam0, st) if offset is None else float(offset)
     if not (math.isfinite(d) and d > 0):
         raise ValueError(f"offset must be positive, got {offset!r}")
-    start = start_at_hopf(problem, x0, float(lam0), float(omega), lyapunov, st, d)
-    return run_cycles(problem, start, st, limits, progress)
+    form = normal_form(problem, x0, float(lam0), float(omega), lyapunov)
+    start = start_at_hopf(problem, x0, float(lam0), float(omega), lyapunov, st, d, form)
+    return replace(run_cycles(problem, start, st, limits, progress), normal_form=form[0])
 
 
 def continue_from_special_point(problem: CycleProblem, point: SpecialPoint, **kwargs) -> CycleBranch:

@@ -34,6 +34,29 @@ class CycleSpecialPoint:
     converged: bool
 
 
+@dataclass(frozen=True, eq=False)
+class HopfNormalForm:
+    """The normal form at the Hopf point a branch of cycles starts from, as :mod:`.start` uses it to predict
+    the first cycle: ż = (μ(λ) + iω) z + ω l₁ z|z|², x(t) ≈ x₀ + 2|z| Re(q e^{iωt}) with A q = iωq,
+    ⟨q, q⟩ = 1. ``parameter`` λ₀, ``frequency`` ω (rad/s), ``lyapunov`` l₁, ``crossing_speed`` μ'(λ₀)
+    (1/s per unit of λ), ``eigenvector_modulus`` |q| per state."""
+
+    parameter: float
+    frequency: float
+    lyapunov: float
+    crossing_speed: float
+    eigenvector_modulus: np.ndarray
+
+    def amplitude(self, parameter) -> np.ndarray:
+        """The predicted half peak-to-peak amplitude of every state at ``parameter`` (N,) → (N, n):
+        2|z| |q| with |z|² = −μ'(λ − λ₀)/(ω l₁); NaN on the side of λ₀ where no cycle exists."""
+        lam = np.asarray(parameter, dtype=float).reshape(-1)
+        radius2 = -self.crossing_speed * (lam - self.parameter) / (self.frequency * self.lyapunov)
+        with np.errstate(invalid="ignore"):
+            z = np.where(radius2 >= 0.0, np.sqrt(np.abs(radius2)), np.nan)
+        return 2.0 * z[:, None] * np.asarray(self.eigenvector_modulus, dtype=float)[None, :]
+
+
 @dataclass(eq=False)
 class CycleBranch:
     """A computed branch of cycles, one row per cycle (regular and inserted special points).
@@ -72,6 +95,13 @@ class CycleBranch:
     n_newton_iterations: int = 0
     steps: np.ndarray = field(default_factory=lambda: np.zeros(0))
     trivial_tol: float = 1e-8
+    normal_form: HopfNormalForm | None = None   # from a Hopf point: its amplitude prediction (else None)
+
+    @property
+    def predicted_amplitude(self) -> np.ndarray | None:
+        """The normal form's amplitude of every state at each cycle's parameter, ``(N, n)`` (None: a branch
+        not started at a Hopf point); valid near the Hopf point (the error grows like |λ − λ₀|)."""
+        return None if self.normal_form is None else self.normal_form.amplitude(self.parameter)
 
     @property
     def multipliers_accurate(self) -> np.ndarray:

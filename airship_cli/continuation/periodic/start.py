@@ -21,6 +21,7 @@ from ..problem import Evaluator, Problem
 from .collocation import pack, phase_row
 from .mesh import Mesh
 from .problem import CycleProblem
+from .result import HopfNormalForm
 from .settings import CycleSettings
 from .solver import CyclePoint, correct_fixed_parameter, finish_point
 
@@ -60,10 +61,11 @@ def lyapunov_coefficient(problem: CycleProblem, x0: np.ndarray, lam0: float, ome
     return first_lyapunov(ev, X, problem.dfdx(X[:n, None], lam0)[0], omega)
 
 
-def hopf_guess(problem: CycleProblem, mesh: Mesh, x0, lam0: float, omega: float, l1: float | None,
-               offset: float) -> tuple[np.ndarray, np.ndarray]:
-    """(the predicted cycle X = [U, T, λ] at |λ − λ₀| = ``offset`` on the side of the cycles, the
-    zero-amplitude cycle at the Hopf point)."""
+Form = tuple[HopfNormalForm, np.ndarray]   # the normal form and the complex eigenvector q
+
+
+def normal_form(problem: CycleProblem, x0, lam0: float, omega: float, l1: float | None) -> Form:
+    """The normal form at the Hopf point (x₀, λ₀) (``l1`` computed when None) and its eigenvector q."""
     x0 = np.asarray(x0, dtype=float).reshape(-1)
     if x0.shape != (problem.n_states,):
         raise ValueError(f"the Hopf point has {x0.size} states for {problem.n_states}")
@@ -77,6 +79,16 @@ def hopf_guess(problem: CycleProblem, mesh: Mesh, x0, lam0: float, omega: float,
     if not (math.isfinite(l1) and l1 != 0.0 and math.isfinite(speed) and speed != 0.0):
         raise ConvergenceError(f"degenerate Hopf point (l1 = {l1!r}, dmu/dlambda = {speed!r}): "
                                "the side of the cycles is unknown")
+    return HopfNormalForm(float(lam0), float(omega), float(l1), float(speed), np.abs(q)), q
+
+
+def hopf_guess(problem: CycleProblem, mesh: Mesh, x0, lam0: float, omega: float, l1: float | None,
+               offset: float, form: Form | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(the predicted cycle X = [U, T, λ] at |λ − λ₀| = ``offset`` on the side of the cycles, the
+    zero-amplitude cycle at the Hopf point); ``form``: :func:`normal_form`'s, computed when None."""
+    x0 = np.asarray(x0, dtype=float).reshape(-1)
+    nf, q = form if form is not None else normal_form(problem, x0, lam0, omega, l1)
+    omega, l1, speed = nf.frequency, nf.lyapunov, nf.crossing_speed
     dlam = -math.copysign(offset, omega * l1 / speed)
     amplitude = math.sqrt(-speed * dlam / (omega * l1))  # |z|² = −μ/(ω l₁), μ = μ'·δλ
     theta = 2.0 * math.pi * mesh.times()
@@ -118,15 +130,16 @@ def scaled_size(problem: CycleProblem, mesh: Mesh, X: np.ndarray) -> float:
 
 
 def start_at_hopf(problem: CycleProblem, x0, lam0: float, omega: float, l1: float | None,
-                  st: CycleSettings, offset: float) -> CyclePoint:
+                  st: CycleSettings, offset: float, form: Form | None = None) -> CyclePoint:
     """The first cycle of the branch born at a Hopf point, |λ − λ₀| = ``offset`` from it, its tangent
     pointing away from the Hopf point. The offset is halved (up to ``START_TRIES`` times) while the
     prediction does not converge or converges to a cycle whose size is not the normal form's
     (another family: see ``AMPLITUDE_TOL``)."""
     mesh = Mesh.uniform(st.ntst, st.ncol)
     first, refused = offset, []
+    form = form if form is not None else normal_form(problem, x0, lam0, omega, l1)
     for _ in range(START_TRIES):
-        X, X_hopf = hopf_guess(problem, mesh, x0, lam0, omega, l1, offset)
+        X, X_hopf = hopf_guess(problem, mesh, x0, lam0, omega, l1, offset, form)
         try:
             point = start_from_guess(problem, mesh, X, X - X_hopf, st)
         except ConvergenceError:
