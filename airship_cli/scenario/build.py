@@ -7,13 +7,14 @@ from pathlib import Path
 
 from airship_cli.errors import ScenarioError, VehicleError
 from airship_cli.model import load_vehicle
-from airship_cli.model.atmosphere import MAX_ALTITUDE_M, MIN_ALTITUDE_M, density_from_altitude
+from airship_cli.model.atmosphere import density_from_altitude
 from airship_cli.model.domain import MIN_AIRSPEED, TRIM_ANGLE_LIMIT, trim_value_in_domain
 from airship_cli.model.names import N_CONTROLS
 from airship_cli.resources import shipped_vehicles, vehicles_dir
 from airship_cli.scenario.callables import CheckedFunction, load_callable
 from airship_cli.scenario.curves import curve_requests
 from airship_cli.scenario.cycles import cycle_requests
+from airship_cli.scenario.domains import check_altitudes, check_control_domain, check_densities
 from airship_cli.scenario.model_checks import check_jacobian_output, check_model_output, not_imported, source_files
 from airship_cli.scenario.names import AirshipNames, airship_names
 from airship_cli.scenario.scenario import (
@@ -286,8 +287,10 @@ def _airship_parameter(spec: ScenarioSpec, names: AirshipNames, check: _Checker)
         name, unit = parsed
         kind = "control" if name in names.controls else name
         if kind == "altitude":
-            _check_altitudes(("continuation", "range"), key, tuple(spec.continuation.range), unit.to_si, check)
-        return _parameter(spec, Quantity(name, sweepable[name], unit), kind, check)
+            check_altitudes(("continuation", "range"), key, tuple(spec.continuation.range), unit.to_si, check)
+        parameter = _parameter(spec, Quantity(name, sweepable[name], unit), kind, check)
+        _check_parameter_domain(spec, parameter, check)
+        return parameter
     parsed = split_key(key, constrained)
     if parsed is not None:
         name, unit = parsed
@@ -359,19 +362,18 @@ def _airship_fixed(spec: ScenarioSpec, names: AirshipNames, parameter: Parameter
         if parameter.kind == "control" and quantity.name == parameter.name:
             raise check.fail(path, f"'{quantity.name}' is the continuation parameter and cannot be fixed")
         _once(keys, quantity, path, "fixed", check)
+        check_control_domain(path, key, quantity.name, (value,), quantity.unit.to_si, quantity.unit.label, check)
         fixed[quantity.name] = value * quantity.unit.to_si
     return fixed
 
 
-def _check_altitudes(path: KeyPath, key: str, values, factor: float, check: _Checker) -> None:
-    """Altitudes (in the unit of ``key``, ``factor`` to m) must lie in the atmosphere model's range."""
-    if all(MIN_ALTITUDE_M <= v * factor <= MAX_ALTITUDE_M for v in values):
-        return
-    unit = key.rpartition("_")[2]
-    given = (f"{key} = {values[0]:g} lies outside" if len(values) == 1
-             else f"the range [{', '.join(f'{v:g}' for v in values)}] of {key} leaves")
-    raise check.fail(path, f"{given} the standard atmosphere: expected {MIN_ALTITUDE_M / factor:g} "
-                     f"to {MAX_ALTITUDE_M / factor:g} {unit}")
+def _check_parameter_domain(spec: ScenarioSpec, parameter: Parameter, check: _Checker) -> None:
+    """A swept control's or density's range inside the model's domain (``continuation.range``)."""
+    q, values = parameter.quantity, tuple(spec.continuation.range)
+    if parameter.kind == "control":
+        check_control_domain(("continuation", "range"), q.key, q.name, values, q.unit.to_si, q.unit.label, check)
+    elif parameter.kind == "density":
+        check_densities(("continuation", "range"), q.key, values, q.unit.to_si, q.unit.label, check)
 
 
 def _airship_density(spec: ScenarioSpec, parameter: Parameter, check: _Checker) -> float | None:
@@ -388,9 +390,10 @@ def _airship_density(spec: ScenarioSpec, parameter: Parameter, check: _Checker) 
         raise check.fail(("condition",), "give exactly one of density_kgpm3, altitude_m, altitude_km")
     key, value = next(iter(given.items()))
     if key == "density_kgpm3":
+        check_densities(("condition", key), key, (value,), 1.0, UNITS["kgpm3"].label, check)
         return float(value)
     factor = 1000.0 if key == "altitude_km" else 1.0
-    _check_altitudes(("condition", key), key, (value,), factor, check)
+    check_altitudes(("condition", key), key, (value,), factor, check)
     return float(density_from_altitude(value * factor))
 
 

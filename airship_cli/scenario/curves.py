@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from airship_cli.scenario.domains import check_altitudes, check_control_domain, check_densities
 from airship_cli.scenario.requests import claim_name, request_steps
 from airship_cli.scenario.scenario import Steps
 from airship_cli.units import allowed_keys, display_unit, split_key
@@ -63,6 +64,9 @@ def curve_requests(spec, parameter, check, names) -> tuple[CurveRequest, ...]:
             raise check.fail(("curves", i, "range"), "expected two different values [from, to]")
         if spec.model is None:
             _check_start_in_range(spec, names, c.parameter, c.range, ("curves", i, "range"), check)
+            _check_domain(names, c.parameter, c.range, ("curves", i, "range"), check)
+        else:
+            _check_model_start_in_range(spec, c.parameter, c.range, ("curves", i, "range"), check)
         source = canonical_source(c.from_)
         name = c.name or f"{source.split(':')[1].replace(' ', '_')}_{c.parameter}"
         claim_name(seen, name, "curves", i, "curve", check)
@@ -115,6 +119,34 @@ def _check_start_in_range(spec, names, key: str, bounds, path, check) -> None:
         raise check.fail(path, f"{name} = {start / shown.to_si:g}{label}, where the curve starts (given in this "
                          f"file), is outside [{low / shown.to_si:g}, {high / shown.to_si:g}]{label}; expected a "
                          "range [from, to] that contains it")
+
+
+def _check_model_start_in_range(spec, key: str, bounds, path, check) -> None:
+    """A generic model's curve starts at the value ``model.parameters`` gives its second parameter: a
+    range that leaves it out is refused, as for an airship scenario."""
+    start = spec.model.parameters.get(key)
+    if not isinstance(start, int | float) or isinstance(start, bool):
+        return
+    low, high = sorted(float(v) for v in bounds)
+    if not low <= start <= high:
+        raise check.fail(path, f"{key} = {start:g}, where the curve starts (model.parameters in this file), is "
+                         f"outside [{low:g}, {high:g}]; expected a range [from, to] that contains it")
+
+
+def _check_domain(names, key: str, bounds, path, check) -> None:
+    """A curve's range of a control, the density or the altitude inside the model's domain."""
+    known = {**names.controls, "density": "density", "altitude": "length"}
+    parsed = split_key(key, known)
+    if parsed is None:
+        return
+    name, unit = parsed
+    values = tuple(float(v) for v in bounds)
+    if name == "altitude":
+        check_altitudes(path, key, values, unit.to_si, check)
+    elif name == "density":
+        check_densities(path, key, values, unit.to_si, unit.label, check)
+    else:
+        check_control_domain(path, key, name, values, unit.to_si, unit.label, check)
 
 
 def _given_dimensions(names) -> dict[str, str]:

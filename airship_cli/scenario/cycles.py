@@ -26,7 +26,29 @@ def cycle_requests(spec, parameter: Parameter, check, base: Path) -> tuple[Cycle
         claim_name(seen, name, "cycles", i, "cycles", check)
         steps = request_steps(c.step, "cycles", i, check)
         offset = float("nan") if c.offset is None else c.offset * parameter.quantity.unit.to_si
-        flight = "" if c.from_flight is None else str((base / c.from_flight).resolve())
+        flight = "" if c.from_flight is None else _flight_file(base / c.from_flight, i, check)
         out.append(CycleRequest(source, name, c.ntst, c.ncol, c.max_points, offset, steps, c.max_period_factor,
                                 flight, c.run or "", c.phase or "", f"cycles[{i}]"))
     return tuple(out)
+
+
+def _flight_file(path: Path, i: int, check) -> str:
+    """The resolved path of a ``from_flight`` file, refused at validation (file, line, key) when it is
+    missing or not an ``airship simulate`` result, as ``initial.trim.result`` is, not after the run."""
+    from airship_cli.errors import InputError
+    from airship_cli.results.h5io import open_result  # h5py: only for a scenario that names a flight
+    from airship_cli.results.simulation_file import KIND_SIMULATION
+
+    path = path.resolve()
+    key = ("cycles", i, "from_flight")
+    if not path.is_file():
+        raise check.fail(key, f"flight file not found: {path} (an 'airship simulate' result)")
+    try:
+        with open_result(path, KIND_SIMULATION) as f:
+            if "simulations" not in f:
+                raise check.fail(key, f"{path} is not an 'airship simulate' file (no /simulations)")
+    except InputError as exc:
+        if exc.key:
+            raise
+        raise check.fail(key, f"{path}: {exc.message}") from None
+    return str(path)

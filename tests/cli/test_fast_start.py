@@ -51,12 +51,19 @@ def test_help_imports_not_even_numpy():
 
 
 @pytest.mark.parametrize("name", ["level_turn.yaml", "ascend.yaml", "descend.yaml", "level_to_turn.yaml",
-                                  "cycles/level_turn.yaml", "cycles/straight_level_from_flight.yaml",
-                                  "envelopes/level_turn_beta.yaml"])
+                                  "cycles/level_turn.yaml", "envelopes/level_turn_beta.yaml"])
 def test_validate_imports_no_solver_hdf5_dask_plotting_or_compiler(name):
     probe = _loaded_after("validate", str(scenarios_dir() / name))
     assert probe["code"] == 0
     assert probe["loaded"] == []
+
+
+def test_validate_of_cycles_from_a_flight_reads_the_flight_file_and_imports_nothing_else_heavy():
+    """'from_flight' is checked at validation to be an 'airship simulate' result (file, line, key), as
+    'initial.trim.result' is: h5py reads it, nothing else heavy loads."""
+    probe = _loaded_after("validate", str(scenarios_dir() / "cycles" / "straight_level_from_flight.yaml"))
+    assert probe["code"] == 0
+    assert probe["loaded"] == ["h5py"]
 
 
 def test_validate_of_a_generic_model_imports_no_optimizer_hdf5_dask_or_plotting():

@@ -88,7 +88,8 @@ def test_a_flight_at_another_density_is_refused_naming_the_key(folder):
 @pytest.mark.parametrize(("old", "new", "key", "message"), [
     ("phase: settle", "phase: climb", "cycles[0].phase", "no phase 'climb'"),
     ("phase: settle", "run: other", "cycles[0].run", "no run 'other'"),
-    ("from_flight: straight_level_flight.h5", "from_flight: missing.h5", "cycles[0].from_flight", "cannot read"),
+    ("from_flight: straight_level_flight.h5", "from_flight: missing.h5", "cycles[0].from_flight",
+     "flight file not found"),   # at validation now (load_scenario), with its line
 ])
 def test_a_missing_run_phase_or_file_is_refused_naming_the_key(folder, old, new, key, message):
     path = _scenario(folder, old, new)
