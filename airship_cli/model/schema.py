@@ -46,7 +46,7 @@ class Reference(_Section):
 
 
 class Mass(_Section):
-    design_density_kgpm3: Positive | None = None   # used to derive mass = ρ·U and virtual masses
+    design_density_kgpm3: Positive | None = None   # B = ρ·U·g: mass = ρ·U + heaviness/g if absent, virtual masses
     mass_kg: Positive | None = None
     virtual_mass_x_kg: Positive | None = None      # default m + k1·ρ·U
     virtual_mass_y_kg: Positive | None = None      # default m + k2·ρ·U
@@ -79,7 +79,7 @@ class Fins(_Section):
 
     span_m: Positive                       # exposed span of one fin, root (hull) to tip
     root_chord_m: Positive
-    tip_chord_m: NonNegative
+    tip_chord_m: NonNegative               # may exceed root_chord_m: a reverse taper (straight trailing edge)
     trailing_edge_from_nose_m: Positive    # station of the root trailing edge
     lift_slope_per_rad: Positive | None = None   # default Helmbold's formula at aspect ratio 2·span²/area
     # η_f: the loss of fin lift to the hull's boundary layer, in (0, 1] (literature 0.3..1); the hull's upwash,

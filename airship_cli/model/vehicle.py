@@ -214,12 +214,15 @@ def _derive(spec: VehicleFile) -> tuple[Params, Limits, dict[str, float]]:
     rho_d = mass.design_density_kgpm3
     _require(mass.mass_kg is not None or rho_d is not None,
              "give mass_kg or design_density_kgpm3 (mass = ρ·U)", "mass.mass_kg")
-    m = pick("mass.mass_kg", mass.mass_kg, (rho_d or 0.0) * U)
+    g = mass.gravity_mps2
+    # the design density says B = ρ·U·g (its displaced air): without mass_kg the heaviness is mass over it
+    m = pick("mass.mass_kg", mass.mass_kg, (rho_d or 0.0) * U + mass.heaviness_N / g)
+    _require(m > 0.0, f"heaviness_N = {mass.heaviness_N:g} N leaves no mass over the buoyancy ρ·U·g of the "
+             "design density (mass_kg = ρ·U + heaviness_N/g must be positive)", "mass.heaviness_N")
     rho_am = rho_d if rho_d is not None else m / U
     mx = pick("mass.virtual_mass_x_kg", mass.virtual_mass_x_kg, m + k1 * rho_am * U)
     my = pick("mass.virtual_mass_y_kg", mass.virtual_mass_y_kg, m + k2 * rho_am * U)
     mz = pick("mass.virtual_mass_z_kg", mass.virtual_mass_z_kg, m + k2 * rho_am * U)
-    g = mass.gravity_mps2
     arm = pick("mass.pendulum_arm_m", mass.pendulum_arm_m, mass.cg_below_cv_m - mass.cb_below_cv_m)
     buoyancy = m * g - mass.heaviness_N
     derived["mass.buoyancy_N"] = buoyancy
@@ -305,6 +308,14 @@ def _jones_delaurier_constants(spec: VehicleFile, S: float, b: float, c: float, 
     _require(0.0 < fin_le and fins.trailing_edge_from_nose_m <= l,
              "fin root must lie on the hull (0 < trailing edge − root chord, trailing edge ≤ length)",
              "aerodynamics.fins.trailing_edge_from_nose_m")
+    # a tip chord above the root chord is a reverse taper (straight trailing edge, leading edge swept forward):
+    # the trapezoid's area, MAC and its station below hold for any taper ratio; only the tip must not reach
+    # ahead of the nose
+    _require(fins.tip_chord_m < fins.trailing_edge_from_nose_m,
+             f"the fin tip's leading edge (trailing edge − tip chord = "
+             f"{fins.trailing_edge_from_nose_m - fins.tip_chord_m:g} m) must lie behind the nose: expected "
+             f"tip_chord_m < trailing_edge_from_nose_m = {fins.trailing_edge_from_nose_m:g} m",
+             "aerodynamics.fins.tip_chord_m")
     integ = geometry.hull_integrals(l, d, coeffs, fin_le)
     _require(integ.min_radius_squared >= 0.0, "the Gertler shape parameters give a negative radius",
              "hull.shape")
