@@ -195,8 +195,7 @@ class Evaluator:
         must not keep its input: the engine's corrector also hands it views it later overwrites)."""
         m = X.shape[0]
         stencil = self._stencils.get(m) or self._stencil(m)
-        h = np.abs(X)
-        h += self.scale
+        h = np.add(np.abs(X), self.scale)
         h *= self.fd_step        # δ·(|X_j| + scale_j), the same bits as fd_step * (abs(X) + scale)
         plus = X + h
         stencil.columns[:] = X[:, None]

@@ -117,3 +117,9 @@ def test_fd_jacobians_of_the_reference_problems_equal_their_analytic_jacobians_t
         bound = _rounding_tolerance(ev, X, magnitude(np.max(np.abs(X))))
         assert np.all(err <= bound[None, :]), (problem.parameter_name, err.max())
         assert err.max() < 1e-7     # the bound itself is small: h ≈ 6e-6·(|X| + 1)
+
+
+def test_fd_jacobian_of_an_integer_point_is_that_of_the_same_point_in_floats():
+    problem = _counting_problem([], scales=(1.0, 2.0, 0.5))
+    ev = Evaluator(problem)
+    np.testing.assert_array_equal(ev.jacobian(np.array([1, -2, 3, 4])), ev.jacobian(np.array([1.0, -2.0, 3.0, 4.0])))
