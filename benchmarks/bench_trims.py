@@ -18,8 +18,8 @@ f's own calls alone (one point per residual, one call on the 8 stencil columns p
 no stencil, no differences; the example's analytic Jacobian gives the numbers), what the generic path
 would reach with zero overhead. The Brusselator chain likewise: the shipped f (A_i once per N, x²y once,
 the Laplacian from one difference) beside the plain f of before (:func:`brusselator_chain_plain`, the
-same numbers). The problems of each model are timed in interleaved rounds (the best of each), so that a
-change of the machine's load hits them alike.
+same numbers), and its zero-overhead bound. The problems of each model are timed in interleaved rounds
+(the best of each), so that a change of the machine's load hits them alike.
 
 Times are CPU seconds of this process (single-threaded BLAS), best of a few runs: on the shared 2-core
 machine they track the unloaded wall time far better than the wall clock does."""
@@ -154,30 +154,32 @@ def _scenario_problem(name: str, extra: str = "", function: str | None = None):
     return build_problem(scenario_from_text(text, str(path))).problem
 
 
+_LORENZ = {"sigma": 10.0, "rho": 2.0, "beta": 8.0 / 3.0}   # examples/lorenz.yaml's parameters
+
+
 def lorenz_stack(x, params):
     """The Lorenz f as ``np.stack`` of its expressions (examples/models.lorenz before issue 14)."""
     sigma, rho, beta = params["sigma"], params["rho"], params["beta"]
     return np.stack([sigma * (x[1] - x[0]), x[0] * (rho - x[2]) - x[1], x[0] * x[1] - beta * x[2]])
 
 
-def _lorenz_bound(engine, u0, rho0):
-    """The generic Lorenz with zero overhead: its residual is the user f called with its parameters, its
-    Jacobian one call of the user f on 8 columns (the cost of the stencil's values) and then the example's
-    analytic Jacobian (the numbers, so that the branch is the same)."""
+def _zero_overhead_bound(engine, f, params: dict, name: str, u0, lam0: float):
+    """The generic model with zero overhead: its residual is the user f called with its parameters
+    (``params[name]`` = λ), its Jacobian one call of the user f on the 2(N + 1) stencil columns (the cost
+    of the stencil's values) and then the engine example's analytic Jacobian (the numbers, so that the
+    branch is the same; it costs about what a table look-up of the Jacobians would)."""
     from airship_cli.continuation import Problem
-    from airship_cli.examples.models import lorenz as f
 
-    params = {"sigma": 10.0, "rho": rho0, "beta": 8.0 / 3.0}
-    stencil = np.repeat(np.append(u0, rho0)[:, None], 8, axis=1)
-    columns, column_params = stencil[:-1], {**params, "rho": stencil[-1]}
+    stencil = np.repeat(np.append(u0, lam0)[:, None], 2 * (u0.size + 1), axis=1)
+    columns, column_params = stencil[:-1], {**params, name: stencil[-1]}
     analytic = engine.jacobian
 
     def jacobian(u, lam):
         f(columns, column_params)
         return analytic(u, lam)
 
-    return Problem(residual=lambda u, lam: f(u, {**params, "rho": lam}), n_unknowns=3, jacobian=jacobian,
-                   batched=True, unknown_names=("x", "y", "z"), parameter_name="rho")
+    return Problem(residual=lambda u, lam: f(u, {**params, name: lam}), n_unknowns=engine.n_unknowns,
+                   jacobian=jacobian, batched=True, unknown_names=engine.unknown_names, parameter_name=name)
 
 
 def _best_interleaved(runs: dict, rounds: int) -> dict:
@@ -197,6 +199,7 @@ def lorenz() -> dict[str, tuple[float, int]]:
     example with its analytic Jacobian."""
     from airship_cli.continuation import ContinuationSettings, continue_branch
     from airship_cli.continuation import examples as ex
+    from airship_cli.examples import models
 
     settings = ContinuationSettings(initial_step=0.38, max_step=0.38, max_points=200, parameter_max=30.0)
     engine, u0, rho0 = ex.lorenz(rho0=2.0)
@@ -205,7 +208,7 @@ def lorenz() -> dict[str, tuple[float, int]]:
                 "generic, np.stack f": _scenario_problem("lorenz.yaml", function=stack),
                 "with model.jacobian": _scenario_problem(
                     "lorenz.yaml", "  jacobian: airship_cli.examples.models:lorenz_jacobian\n"),
-                "zero-overhead bound": _lorenz_bound(engine, u0, rho0),
+                "zero-overhead bound": _zero_overhead_bound(engine, models.lorenz, _LORENZ, "rho", u0, rho0),
                 "example": engine}
     assert problems["with model.jacobian"].jacobian is not None and problems["generic"].jacobian is None
     best = _best_interleaved({name: (lambda p=p: continue_branch(p, u0, rho0, settings))
@@ -241,7 +244,7 @@ def lorenz_call_costs() -> dict[str, float]:
     generic = _scenario_problem("lorenz.yaml")
     X = np.append(u0, rho0)
     stencil = np.repeat(X[:, None], 2 * X.size, axis=1)
-    params = {"sigma": 10.0, "rho": rho0, "beta": 8.0 / 3.0}
+    params = {**_LORENZ, "rho": rho0}
     columns, column_params = stencil[:-1], {**params, "rho": stencil[-1]}
     ev_generic, ev_engine = Evaluator(generic), Evaluator(engine)
     return {"raw f, one point": _per_call_us(lambda: f(u0, params)),
@@ -276,15 +279,19 @@ def _laplacian_plain(w):
 
 def brusselator() -> dict[str, tuple[float, int]]:
     """{path: (CPU s, points)} of the chain of 8 cells: the generic scenario (FD Jacobian) with the shipped
-    f and with the plain f of before, and the engine's example with its analytic Jacobian."""
+    f and with the plain f of before, the zero-overhead bound, and the engine's example with its analytic
+    Jacobian."""
     from airship_cli.continuation import ContinuationSettings, continue_branch
     from airship_cli.continuation import examples as ex
+    from airship_cli.examples import models
 
     settings = ContinuationSettings(initial_step=0.012, max_step=0.012, max_points=500)
     engine, u0, b0 = ex.brusselator_chain(8)
     plain = f"  function: {os.path.abspath(__file__)}:brusselator_chain_plain\n"
+    bound = _zero_overhead_bound(engine, models.brusselator_chain, {"B": b0, "Dx": 0.008, "Dy": 0.016}, "B", u0, b0)
     problems = {"generic": _scenario_problem("brusselator.yaml"),
-                "generic, plain f": _scenario_problem("brusselator.yaml", function=plain), "example": engine}
+                "generic, plain f": _scenario_problem("brusselator.yaml", function=plain),
+                "zero-overhead bound": bound, "example": engine}
     best = _best_interleaved({name: (lambda p=p: continue_branch(p, u0, b0, settings))
                               for name, p in problems.items()}, 5)
     assert len({b.n_points for _, b in best.values()}) == 1, "the Brusselator paths gave different branches"
@@ -329,7 +336,7 @@ def main() -> None:
     n, example = times["example"][1], times["example"][0]
     print(f"Brusselator chain N = 8, {n} points: generic scenario (FD Jacobian, 34 columns in one call) vs analytic")
     for key, label in (("generic", "generic, FD Jacobian"), ("generic, plain f", "generic, FD, plain f (before)"),
-                       ("example", "engine example, analytic J")):
+                       ("zero-overhead bound", "bound: user f calls only"), ("example", "engine example, analytic J")):
         seconds = times[key][0]
         print(f"  {label:29s} {n / seconds:7.0f} pts/s   {example / seconds:.2f} x example")
 
