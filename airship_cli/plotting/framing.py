@@ -17,6 +17,7 @@ import re
 from collections.abc import Sequence
 
 import numpy as np
+from matplotlib.text import Annotation
 
 from airship_cli.plotting.box_place import place_box, place_labels
 from airship_cli.plotting.style import display_values
@@ -196,7 +197,8 @@ def note_cropped_shading(ax) -> bool:
 def reframed(fig, ax) -> None:
     """After an axes' limits changed: its text boxes and point labels placed again where they cover no
     line, and a note where the envelope's shading runs past the new frame."""
-    for box in [t for t in ax.texts if t.get_bbox_patch() is not None]:
+    for box in [t for t in ax.texts if t.get_bbox_patch() is not None and not isinstance(t, Annotation)
+                and t.get_transform() == ax.transAxes]:   # a box of the axes (a point's label stays by its point)
         place_box(fig, ax, box, ax.get_legend())
     place_labels(fig, ax)
     note_cropped_shading(ax)
