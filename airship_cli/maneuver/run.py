@@ -115,6 +115,10 @@ def run_continuation(scenario: Scenario, progress: Progress | None = None) -> Co
         curves, notes = with_curves(mp, result)
         result = replace(result, curves=curves, warnings=(*result.warnings, *notes),
                          elapsed_s=time.perf_counter() - started)
+        if scenario.probes and curves:   # branches at other values of each plane's second parameter
+            from airship_cli.maneuver.probes import with_probes  # with the curves' module
+
+            result = replace(with_probes(mp, result, run_continuation), elapsed_s=time.perf_counter() - started)
     return result
 
 

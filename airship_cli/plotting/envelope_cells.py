@@ -388,3 +388,16 @@ def labels(cells: Cells, p2_0: float, p1: np.ndarray, good: np.ndarray, located:
             status = MIXED
     close()
     return out
+
+
+def agreed(per_line: list[dict[int, str]]) -> dict[int, str]:
+    """The verdict of several lines (the branch and its probe branches, each :func:`labels` at its own p2) on
+    the cells: a cell is GOOD (BAD) where every line that visits it says so; MIXED where one line is MIXED or
+    two disagree (a boundary without a curve crosses the cell between them: undecided); cells no line visits
+    are not listed (NONE)."""
+    out: dict[int, str] = {}
+    for verdicts in per_line:
+        for c, label in verdicts.items():
+            previous = out.get(c, label)
+            out[c] = label if previous == label else MIXED
+    return out

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from airship_cli.plotting.envelope_cells import GOOD, MIXED, NONE, Cells, decompose, labels, walls
+from airship_cli.plotting.envelope_cells import GOOD, MIXED, NONE, Cells, agreed, decompose, labels, walls
 
 Layer = tuple[np.ndarray, np.ndarray]   # (lower, upper) p1 on the grid, NaN where the layer is empty
 
@@ -165,21 +165,41 @@ class _Layers:
         return tuple(v for (k, _, _), v in self.layers.items() if k == kind)
 
 
+PROBE_NEAR = 1e-3   # a probe's points this close to a wall (fraction of the plane's height) are not counted
+
+
+def _line_labels(cells: Cells, p2: float, branch, probe: bool = False) -> dict[int, str]:
+    """:func:`.envelope_cells.labels` of one branch on its line p2 (its located points end visits). A probe's
+    line crosses the curves between their samples, where a polyline is off the curve by its chord error: its
+    points within ``PROBE_NEAR`` of a wall end visits as located points do (a located SAT V_max would
+    otherwise fall just past the chord, into the cell beyond the limit)."""
+    parameter = np.asarray(branch.parameter, dtype=float)
+    located = np.zeros(parameter.shape, dtype=bool)
+    located[[sp.index + 1 for sp in branch.special_points if 0 <= sp.index + 1 < parameter.size]] = True
+    if probe:
+        j = int(np.argmin(np.abs(cells.columns - p2)))
+        located |= cells.locate(j, parameter, PROBE_NEAR * (cells.box[1] - cells.box[0])) == -1
+    good = np.asarray(branch.stable, dtype=bool) & np.asarray(branch.feasible, dtype=bool)
+    return labels(cells, p2, parameter, good, located)
+
+
 def stable_feasible_region(curves: list, branch, p2_0: float, limits=(),
-                           span: tuple[float, float] | None = None) -> Region:
+                           span: tuple[float, float] | None = None, probes=()) -> Region:
     """The stable feasible region of the plane of ``curves`` (sharing their pair of parameters) decided by
-    ``branch`` (at p2 = ``p2_0``, SI; ``limits`` the scenario's), on ``span`` of p2 (default: the curves')."""
+    ``branch`` (at p2 = ``p2_0``, SI; ``limits`` the scenario's) and the ``probes`` (branches in the same
+    parameter at their own ``second_value``; the lines must agree on a cell, else it is undecided), on
+    ``span`` of p2 (default: the curves')."""
+    lines = [(float(p.second_value), p) for p in probes]
     p2_all = np.concatenate([c.parameters[:, 1] for c in curves] + [[p2_0]])
     lo2, hi2 = span if span is not None else (float(np.min(p2_all)), float(np.max(p2_all)))
     corners = [p.parameters[1] for c in curves for p in c.special_points if p.kind in ("SAT", "H")
                and lo2 <= p.parameters[1] <= hi2]   # a column at every crossing: corners fall on the grid
-    parameter = np.asarray(branch.parameter, dtype=float)
-    p1_all = np.concatenate([c.parameters[:, 0] for c in curves] + [parameter])
-    cells = decompose(curves, lo2, hi2, (float(np.min(p1_all)), float(np.max(p1_all))), [p2_0, *corners])
-    located = np.zeros(parameter.shape, dtype=bool)
-    located[[sp.index + 1 for sp in branch.special_points if 0 <= sp.index + 1 < parameter.size]] = True
-    good = np.asarray(branch.stable, dtype=bool) & np.asarray(branch.feasible, dtype=bool)
-    decided = labels(cells, p2_0, parameter, good, located)
+    lines = [(v, p) for v, p in lines if lo2 <= v <= hi2]
+    p1_all = np.concatenate([c.parameters[:, 0] for c in curves] + [np.asarray(b.parameter, dtype=float)
+                                                                    for b in (branch, *(p for _, p in lines))])
+    cells = decompose(curves, lo2, hi2, (float(np.min(p1_all)), float(np.max(p1_all))),
+                      [p2_0, *(v for v, _ in lines), *corners])
+    decided = agreed([_line_labels(cells, p2_0, branch), *(_line_labels(cells, v, p, probe=True) for v, p in lines)])
     outside = _not_computed(cells, decided, p2_0, branch, curves)
     decided_spans = _decided_spans(curves)
     flags = [_CurveFlags(curve_feasibility(c, limits), _column_feasibility(c, limits, decided_spans)) for c in curves]

@@ -42,10 +42,10 @@ def _split(mask: np.ndarray):
 
 
 def curves_figure(curves: list, branches: dict, title: str, region: Region | None = None,
-                  turns: dict | None = None, loci: tuple[SweepLocus, ...] = ()) -> Figure:
+                  turns: dict | None = None, loci: tuple[SweepLocus, ...] = (), probes=()) -> Figure:
     """One diagram of ``curves`` (sharing their pair of parameters) over the result's ``branches``,
-    with the stable feasible ``region`` shaded, the ``turns`` of :func:`envelope_turns` written and
-    the special points of sweeps (``loci``) laid over."""
+    with the stable feasible ``region`` shaded, the ``turns`` of :func:`envelope_turns` written, the
+    special points of sweeps (``loci``) laid over and the ``probes`` (probe branches) drawn on their lines."""
     first = curves[0]
     symbols = bool(first.control_names)
     fig = new_figure(6.0)
@@ -62,6 +62,7 @@ def curves_figure(curves: list, branches: dict, title: str, region: Region | Non
     for name, (mark, tint) in crossings.items():   # one legend entry per limit crossed
         ax.plot([], [], mark, mfc="none", mec=tint, ms=6, mew=1.3, label=f"crosses the limit {name}")
     _source_branch(ax, branches.get("main"), first)
+    _probe_lines(ax, probes, first, symbol(x_name, symbols))
     if region is not None:
         _shade(ax, region, first, branches.get("main"))
     box = _write_turns(ax, turns, first) if turns else None
@@ -150,6 +151,15 @@ def _source_branch(ax, branch, curve) -> None:
             ax.plot([x0] * (b - a), y[a:b], "-", color=STABLE_FEASIBLE_COLOR, lw=4 * LINE_WIDTH, alpha=0.4,
                     label=None if labelled else "stable feasible trims of the branch")
             labelled = True
+
+
+def _probe_lines(ax, probes, curve, p2_symbol: str) -> None:
+    """The probe branches: thin dotted lines at their own second-parameter values, named once."""
+    for i, probe in enumerate(probes):
+        y = display_values(probe.parameter, curve.parameter_units[0])
+        x = np.full(y.shape, float(display_values(probe.second_value, curve.parameter_units[1])))
+        ax.plot(x, y, ":", color="0.3", lw=0.6 * LINE_WIDTH, zorder=3,
+                label=None if i else f"probe branches (one-parameter runs at other {p2_symbol})")
 
 
 SHADES = (  # (region layers, legend, style): what the envelope's shading says
@@ -276,12 +286,28 @@ def _limits(result) -> tuple:
         return ()
 
 
+def plane_probes(group: list, result) -> list:
+    """The probe branches of the plane of ``group`` (at values of its second parameter; none in older files)."""
+    return [p for p in getattr(result, "probes", {}).values() if p.second_name == group[0].parameter_names[1]]
+
+
+def _own_first(group: list, probes: list) -> list:
+    """The curves started on the source branch first (a curve discovered on a probe starts on the probe's
+    line): the first curve's start is the branch's own second parameter."""
+    on_probes = {float(p.second_value) for p in probes}
+    own = [c for c in group if float(c.start_parameters[1]) not in on_probes]
+    return own + [c for c in group if c not in own]
+
+
 def _figure_data(group: list, result):
-    """(region, turns) of a group of curves over the source branch, or (None, None) without one."""
+    """(region, turns) of a group of curves (started on the source branch first) over the source branch and
+    the plane's probe branches, or (None, None) without a branch."""
+    probes = plane_probes(group, result)
     branch, first = result.branches.get("main"), group[0]
     if branch is None or not np.isfinite(first.start_parameters[1]):
         return None, None
-    region = stable_feasible_region(group, branch, float(first.start_parameters[1]), _limits(result))
+    region = stable_feasible_region(group, branch, float(first.start_parameters[1]), _limits(result),
+                                    probes=probes)
     if region.empty:
         return None, None
     return region, envelope_turns(region, group)
@@ -307,7 +333,9 @@ def curve_figures(result, title: str, sweeps=()) -> dict[str, Figure]:
         pairs.setdefault(curve.parameter_names, []).append(curve)
     figures = {}
     for i, group in enumerate(pairs.values()):
+        group = _own_first(group, plane_probes(group, result))
         region, turns = _figure_data(group, result)
         figures["curves" if i == 0 else f"curves_{i + 1}"] = curves_figure(group, result.branches, title, region,
-                                                                            turns, _loci(group, sweeps))
+                                                                            turns, _loci(group, sweeps),
+                                                                            plane_probes(group, result))
     return figures

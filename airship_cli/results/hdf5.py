@@ -9,11 +9,14 @@ accept both):
   (N, n) complex; ``n_unstable`` (N); ``stable`` and ``feasible`` (N) booleans; optional (airship)
   ``eigenvalues_altitude`` (N, 9) complex, ``stable_altitude`` and ``stable_fixed_density_only`` (N)
   booleans; ``special_points`` a compound table; group attributes ``stop_reason``, ``message``,
-  ``free``, counts and timing.
+  ``free``, counts and timing;
+- ``/probes/<name>`` (optional, schema version 2): the probe branches of an envelope, each laid out as a
+  branch, with group attributes ``second_name``, ``second_value`` (SI), ``second_unit`` and ``source``.
 """
 
 from __future__ import annotations
 
+from dataclasses import fields
 from pathlib import Path
 
 import h5py
@@ -44,6 +47,7 @@ from airship_cli.results.records import (
     BRANCH_LAYOUT,
     ContinuationResult,
     DesignMargin,
+    ProbeBranch,
     SpecialPointRecord,
     TrimBranch,
 )
@@ -53,7 +57,7 @@ __all__ = ["EXTENDED_SCHEMA_VERSION", "KIND_CONTINUATION", "READABLE_SCHEMA_VERS
            "write_result", "_attr_text"]   # _attr_text: simulation/loader.py
 
 KIND_CONTINUATION = "continuation"
-OPTIONAL_GROUPS = ("cycles", "curves")          # written only when the run has them (schema version 2)
+OPTIONAL_GROUPS = ("cycles", "curves", "probes")   # written only when the run has them (schema version 2)
 
 _SP_FIXED = ("kind", "name", "index", "parameter", "precision", "converged", "n_unstable_before",
              "n_unstable_after", "states", "controls", "outputs")   # every kind's columns
@@ -150,8 +154,9 @@ def write_branch(group: h5py.Group, branch: TrimBranch) -> None:
 
 def write_result(result: ContinuationResult, path: str | Path, overwrite: bool = False) -> Path:
     """Write a continuation result atomically (temporary file, then rename)."""
-    version = EXTENDED_SCHEMA_VERSION if result.cycles or result.curves else SCHEMA_VERSION
-    members = {"branches": result.branches, "cycles": result.cycles, "curves": result.curves}
+    version = EXTENDED_SCHEMA_VERSION if result.cycles or result.curves or result.probes else SCHEMA_VERSION
+    members = {"branches": result.branches, "cycles": result.cycles, "curves": result.curves,
+               "probes": result.probes}
     return write_file(result, path, overwrite, KIND_CONTINUATION, members, WRITERS, version, OPTIONAL_GROUPS)
 
 
@@ -213,6 +218,24 @@ def read_continuation(path: str | Path) -> ContinuationResult:
 
 read_result = read_continuation        # the name of older callers (results.read_result dispatches by kind)
 
+PROBE_ATTRS = ("second_name", "second_unit", "source")   # text attributes of a probe beside its branch's
+
+
+def write_probe(group: h5py.Group, probe: ProbeBranch) -> None:
+    """``/probes/<name>``: the branch's layout, with its second parameter (``second_value``, SI, and its
+    ``second_name``, ``second_unit``) and the curve point it started from (``source``)."""
+    write_branch(group, probe)
+    group.attrs["second_value"] = float(probe.second_value)
+    for key in PROBE_ATTRS:
+        group.attrs[key] = str(getattr(probe, key))
+
+
+def read_probe(name: str, group: h5py.Group) -> ProbeBranch:
+    branch = read_branch(name, group)
+    extra = {key: _attr_text(group, key) for key in PROBE_ATTRS}
+    return ProbeBranch(**{f.name: getattr(branch, f.name) for f in fields(TrimBranch)},
+                       second_value=float(group.attrs.get("second_value", np.nan)), **extra)
+
 
 def _write_cycles(group: h5py.Group, record) -> None:
     """``/cycles/<name>`` (:mod:`airship_cli.results.cycles`)."""
@@ -231,5 +254,5 @@ def _read_cycles(name: str, group: h5py.Group):
 # the groups of a continuation file with the writer and the reader of one member of each. Note: the cycles'
 # module imports the engine's periodic orbits (collocation, scipy.interpolate: ~0.7 s), which a file without
 # /cycles never needs: it is imported when a file has them (tests/results/test_registry.py checks it)
-WRITERS = {"branches": write_branch, "cycles": _write_cycles, "curves": write_curve}
-READERS = {"branches": read_branch, "cycles": _read_cycles, "curves": read_curve}
+WRITERS = {"branches": write_branch, "cycles": _write_cycles, "curves": write_curve, "probes": write_probe}
+READERS = {"branches": read_branch, "cycles": _read_cycles, "curves": read_curve, "probes": read_probe}

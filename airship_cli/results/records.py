@@ -186,13 +186,28 @@ BRANCH_LAYOUT = Layout(
 
 
 @dataclass(frozen=True)
+class ProbeBranch(TrimBranch):
+    """A probe branch of an envelope (issue 15): a branch in the branch parameter at another value of a
+    curve plane's second parameter, started from a curve's trim there; ``/probes/<name>`` stores it as a
+    branch with the second parameter's name (``density``, ``beta_target``), value (SI) and unit, and the
+    curve point it started from (``source``)."""
+
+    second_name: str = ""
+    second_value: float = math.nan
+    second_unit: str = ""
+    source: str = ""
+
+
+@dataclass(frozen=True)
 class ContinuationResult(RunHeader):
     """A whole `airship continue` run: the header, its branches, and the limit cycles (scenario key
-    ``cycles:``) and two-parameter curves (``curves:``) computed from its special points, by name."""
+    ``cycles:``) and two-parameter curves (``curves:``) computed from its special points, by name; the
+    probe branches of the curves' planes (``envelope.probes``) by name."""
 
     branches: dict[str, TrimBranch] = field(default_factory=dict)
     cycles: dict[str, ManeuverCycles] = field(default_factory=dict)
     curves: dict[str, ManeuverCurve] = field(default_factory=dict)
+    probes: dict[str, ProbeBranch] = field(default_factory=dict)
 
 
 # -- simulation (airship simulate) -------------------------------------------------------------

@@ -27,7 +27,7 @@ from airship_cli.scenario.scenario import (
     Scenario,
     Steps,
 )
-from airship_cli.scenario.schema import ScenarioSpec
+from airship_cli.scenario.schema import PROBES_WITH_CURVES, ScenarioSpec
 from airship_cli.units import UNITS, allowed_keys, split_key
 from airship_cli.yamlio import KeyPath, YamlDocument, dotted, load_yaml, parse_yaml, validate_document
 
@@ -154,7 +154,15 @@ def _common(spec: ScenarioSpec, doc: YamlDocument, parameter: Parameter, check: 
         else spec.design.min_decay_rate_per_s,
         curves=curve_requests(spec, parameter, check, airship_names()),
         cycles=cycle_requests(spec, parameter, check, base or Path(doc.source).resolve().parent),
+        probes=_probe_count(spec),
     )
+
+
+def _probe_count(spec: ScenarioSpec) -> int:
+    """Probe branches per plane of curves: ``envelope.probes``, default 4 when the file asks for curves."""
+    if not spec.curves:
+        return 0
+    return PROBES_WITH_CURVES if spec.envelope is None else spec.envelope.probes
 
 
 def _once(seen: dict[str, str], quantity: Quantity, path: KeyPath, what: str, check: _Checker) -> None:

@@ -147,6 +147,7 @@ class Scenario:
     min_decay_rate: float = float("nan")     # … or max Re λ ≤ −this (1/s); NaN: not used
     curves: tuple = ()                       # scenario.curves.CurveRequest entries (issue 15), after the branches
     cycles: tuple[CycleRequest, ...] = ()    # limit cycles from Hopf points, after the branches
+    probes: int = 0                          # probe branches per plane of curves (envelope.probes), after them
 
     def limit_event_names(self) -> list[str]:
         """Names of the saturation events the limits create (``V_max``, ``rudder_min`` …)."""

@@ -10,11 +10,13 @@ from __future__ import annotations
 import re
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictBool, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictInt, field_validator, model_validator
 
 from airship_cli.continuation.kinds import default_detect, selectable_labels
 
 Finite = float  # validated as finite by the model validators below
+PROBES_WITH_CURVES = 4   # probe branches per plane of curves when the file does not say (envelope.probes)
+MAX_PROBES = 20
 
 
 class _Strict(BaseModel):
@@ -160,6 +162,13 @@ class CurveSpec(_Strict):
         return two_values(value, "[from, to]: the second parameter's two ends")
 
 
+class EnvelopeSpec(_Strict):
+    """The envelope figure's extra one-parameter runs (issue 15, docs/scenarios.md): ``probes`` branches
+    in the branch parameter at other values of each curve plane's second parameter (0: none)."""
+
+    probes: StrictInt = Field(default=PROBES_WITH_CURVES, ge=0, le=MAX_PROBES)
+
+
 class ScenarioSpec(_Strict):
     """A whole scenario file."""
 
@@ -176,3 +185,4 @@ class ScenarioSpec(_Strict):
     design: DesignSpec = DesignSpec()
     curves: list[CurveSpec] = []
     cycles: list[CycleSpec] = []
+    envelope: EnvelopeSpec | None = None   # probe branches of the curves' planes (default 4 with curves)

@@ -23,6 +23,7 @@ from airship_cli.plotting.two_parameter import _limits
 ROOT = Path(__file__).resolve().parents[2]
 ENVELOPES = ROOT / "scenarios" / "envelopes"
 THROTTLE_CURVE = "  - {from: SAT throttle_max, parameter: density_kgpm3, range: [0.06, 0.4], name: throttle_density}\n"
+NO_PROBES = "envelope: {probes: 0}\n"   # the scenario's own curves only (no probe branches, issue 15)
 
 
 @cache
@@ -93,7 +94,7 @@ def test_straight_level_density_hatched_cells_are_undecided_because_no_throttle_
     throttle_max curve followed as well, the same cell splits at δe = 0.44504°, the throttle_max point of the
     branch at ρ = 0.075 (the throttle saturates at the same δe at every density here, as the located points
     on the Hopf curve, 0.4450431807°, and on the V_max curve show), and is stable feasible above it only."""
-    plain = run("straight_level_density")
+    plain = run("straight_level_density", NO_PROBES)   # probes would discover the throttle_max curve (below)
     region = region_of(plain)
     hatched = layers_at(region, "unresolved", 0.2)
     assert inside(hatched, math.radians(0.44)) and inside(hatched, math.radians(0.6))
@@ -108,6 +109,10 @@ def test_straight_level_density_hatched_cells_are_undecided_because_no_throttle_
     ((lo, hi),) = decided.interval_at(0.2)
     assert math.degrees(lo) == pytest.approx(math.degrees(throttle), abs=1e-6)
     assert math.degrees(hi) == pytest.approx(25.0, abs=1e-9)
+    probed = run("straight_level_density")   # the default probes reach throttle_max and follow its curve
+    assert "throttle_max_density" in probed.curves
+    ((lo, hi),) = region_of(probed).interval_at(0.2)
+    assert math.degrees(lo) == pytest.approx(math.degrees(throttle), abs=1e-6)
     assert not layers_at(decided, "unresolved", 0.2)
 
 
