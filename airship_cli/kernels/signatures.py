@@ -86,11 +86,15 @@ EXPORTS: dict[str, tuple[Variant, ...]] = {
     "airship_cli.simulation.flight_kernels:phase_rates": _one(NEW_F8_1, F8, F8_1, F8_1, F8_1, F8_1),
     "airship_cli.simulation.flight_kernels:bounds_step": _one(B1, F8_1, I8_1, *(F8_1,) * 5),
     # the small dense algebra of a Hopf-curve point (issue 15)
-    f"{_DENSE}:hopf_bordered": _one(NEW_F8_2, F8_2, F8, F8_2, F8_2),
+    f"{_DENSE}:hopf_bordered": _one("void", F8_2, F8, F8_2, F8_2, F8_2),
     f"{_DENSE}:derivative_points": _one("void", F8_1, F8_2, F8_2, I8, F8_1, F8, F8_2, F8_1),
     f"{_DENSE}:hopf_rows": _one("void", F8_2, F8_3, F8_1, F8_2, I8, F8_2, F8_3),
     f"{_DENSE}:critical_pair": _one(B1, F8_2, F8_2, F8_1, F8_1, F8, C16_2, F8_2, F8_2, F8_1),
     f"{_DENSE}:first_lyapunov_plane": _one(F8, F8_2, F8, C16_2, F8_2, I8, F8_3, F8_2, F8_1),
+    f"{_DENSE}:lyapunov_points_first": _one("void", F8_1, C16_2, F8_1, F8, F8, F8_2),
+    f"{_DENSE}:lyapunov_points_second": _one(B1, F8_1, C16_2, F8_1, F8, F8, F8_2, F8, F8_2, C16_2, F8_2),
+    f"{_DENSE}:lyapunov_from_points": _one(F8, F8_1, C16_2, F8_1, F8, F8, C16_2, F8_2),
+    f"{_DENSE}:fold_bordered": _one("void", F8_2, F8_1, F8_1, F8_2),
 }
 
 

@@ -34,7 +34,8 @@ def test_bordered_solution_and_its_orthonormal_borders_match_lapack_and_qr():
         A = RNG.standard_normal((n, n))
         kappa = float(RNG.uniform(0.1, 2.0))
         B, C = np.linalg.qr(RNG.standard_normal((n, 2)))[0], np.linalg.qr(RNG.standard_normal((n, 2)))[0]
-        VW = dense.hopf_bordered(A[:, :], kappa, B, C)
+        VW = np.empty((n + 2, 8))
+        dense.hopf_bordered(A, kappa, B, C, VW)
         M = np.block([[A @ A + kappa * np.eye(n), B], [C.T, np.zeros((2, 2))]])
         rhs = np.vstack([np.zeros((n, 2)), np.eye(2)])
         x, y = np.linalg.solve(M, rhs), np.linalg.solve(M.T, rhs)
@@ -52,7 +53,9 @@ def test_a_singular_bordered_matrix_is_flagged_and_raises_linalg_error():
     n = 4
     A = np.zeros((n, n))
     B = C = np.zeros((n, 2))  # zero borders: M is singular
-    assert dense.hopf_bordered(A, 1.0, B, C)[n + 1, 2] == 1.0
+    VW = np.empty((n + 2, 8))
+    dense.hopf_bordered(A, 1.0, B, C, VW)
+    assert VW[n + 1, 2] == 1.0
     with pytest.raises(np.linalg.LinAlgError):
         hopf_solve(A, 1.0, B, C)
 
@@ -73,7 +76,8 @@ def test_critical_pair_and_first_lyapunov_in_the_plane_match_the_numpy_functions
         omega = float(RNG.uniform(0.3, 2.0))
         A = hopf_matrix(n, omega)
         B, C = np.linalg.qr(RNG.standard_normal((n, 2)))[0], np.linalg.qr(RNG.standard_normal((n, 2)))[0]
-        VW = dense.hopf_bordered(A, omega * omega, B, C)
+        VW = np.empty((n + 2, 8))
+        dense.hopf_bordered(A, omega * omega, B, C, VW)
         X, scale = RNG.standard_normal(n + 3), np.ones(n + 3)
         qp, points, dirs, eps = np.empty((2, n), complex), np.empty((n + 3, 8)), np.empty((n + 1, 8)), np.empty(2)
         assert dense.critical_pair(A, VW, X, scale, SECOND_STEP, qp, points, dirs, eps)
@@ -96,7 +100,8 @@ def test_the_planes_of_a_neutral_saddle_hold_no_critical_pair():
     T = RNG.standard_normal((n, n))
     A = T @ np.diag([0.5, -0.5, -1.0, -2.0]) @ np.linalg.inv(T)   # ±0.5 real: κ = −0.25
     B, C = np.linalg.qr(RNG.standard_normal((n, 2)))[0], np.linalg.qr(RNG.standard_normal((n, 2)))[0]
-    VW = dense.hopf_bordered(A, -0.25, B, C)
+    VW = np.empty((n + 2, 8))
+    dense.hopf_bordered(A, -0.25, B, C, VW)
     args = (np.zeros(n + 3), np.ones(n + 3), SECOND_STEP, np.empty((2, n), complex), np.empty((n + 3, 8)),
             np.empty((n + 1, 8)), np.empty(2))
     assert not dense.critical_pair(A, VW, *args)
@@ -123,11 +128,20 @@ def test_dense_kernels_aot_equal_jit_bit_for_bit():
             for name in ("hopf_bordered", "derivative_points", "hopf_rows", "critical_pair", "first_lyapunov_plane")}
     A = hopf_matrix(8, 0.7)
     B, C = np.linalg.qr(RNG.standard_normal((8, 2)))[0], np.linalg.qr(RNG.standard_normal((8, 2)))[0]
-    assert np.array_equal(dense.hopf_bordered(A, 0.49, B, C), twin["hopf_bordered"](A, 0.49, B, C))
+    got, expected = np.empty((10, 8)), np.empty((10, 8))
+    dense.hopf_bordered(A, 0.49, B, C, got)
+    twin["hopf_bordered"](A, 0.49, B, C, expected)
+    assert np.array_equal(got, expected)
+    Fu, b, c = RNG.standard_normal((5, 5)), RNG.standard_normal(5), RNG.standard_normal(5)
+    got, expected = np.empty((7, 2)), np.empty((7, 2))
+    dense.fold_bordered(Fu, b, c, got)
+    loader.jit_twin("airship_cli.continuation.codim2.dense:fold_bordered")(Fu, b, c, expected)
+    assert np.array_equal(got, expected)
     outs = []
     for kernels in (dense, None):
         call = (lambda name: getattr(dense, name)) if kernels else twin.__getitem__
-        VW = call("hopf_bordered")(pt.A, pt.kappa, system.B, system.C)
+        VW = np.empty((n + 2, 8))
+        call("hopf_bordered")(pt.A, pt.kappa, system.B, system.C, VW)
         cols, eps = np.empty((N + 2, 4)), np.empty(2)
         call("derivative_points")(pt.X, pt.A, VW, j, system.ev.scale, system._delta, cols, eps)
         out, DE = np.empty((N + 2, N + 3)), np.empty((2, n, n))

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 from scipy.linalg import lapack
@@ -47,37 +48,44 @@ class HopfSolution:
 
 
 def fold_solve(Fu: np.ndarray, b: np.ndarray, c: np.ndarray) -> FoldSolution:
+    """v, w and g of the bordered F_u by one compiled call (:func:`.dense.fold_bordered`: LU with
+    partial pivoting, LAPACK's numbers to rounding); LinAlgError where singular."""
     N = Fu.shape[0]
-    M = np.zeros((N + 1, N + 1))
-    M[:N, :N], M[:N, N], M[N, :N] = Fu, b, c
-    lu, piv = _factor(M)
-    rhs = np.zeros(N + 1)
-    rhs[N] = 1.0
-    x = _dgetrs(lu, piv, rhs)[0]
-    y = _dgetrs(lu, piv, rhs, trans=1)[0]
-    return FoldSolution(x[:N], y[:N], float(x[N]))
+    out = np.empty((N + 2, 2))
+    (_DENSE or _dense()).fold_bordered(Fu, b, c, out)
+    if out[N + 1, 0] != 0.0:
+        raise np.linalg.LinAlgError("singular bordered matrix")
+    return FoldSolution(out[:N, 0], out[:N, 1], float(out[N, 0]))
 
 
 def hopf_solve(A: np.ndarray, kappa: float, B: np.ndarray, C: np.ndarray) -> HopfSolution:
     """V, G and W of the bordered A² + κI by one compiled call (LU with partial pivoting: LAPACK's
     numbers to rounding, without tens of small numpy and LAPACK calls); LinAlgError where singular."""
     n = A.shape[0]
-    VW = (_DENSE or _dense()).hopf_bordered(A, float(kappa), B, C)
+    VW = np.empty((n + 2, 8))
+    (_DENSE or _dense()).hopf_bordered(A, float(kappa), B, C, VW)
     if VW[n + 1, 2] != 0.0:
         raise np.linalg.LinAlgError("singular bordered matrix")
     return HopfSolution(VW, n)
 
 
 _DENSE = None
+_KERNELS = ("hopf_bordered", "derivative_points", "hopf_rows", "critical_pair", "first_lyapunov_plane",
+            "lyapunov_points_first", "lyapunov_points_second", "lyapunov_from_points", "fold_bordered")
 
 
 def _dense():
-    """:mod:`.dense`, imported with the first Hopf curve (its kernels compiled or loaded then)."""
+    """The kernels of :mod:`.dense` (imported with the first curve: compiled or loaded then) as their
+    compiled variants themselves, without the check of the arrays' types (``loader.exact``): the
+    callers build every argument as float64 or complex128 arrays, and the arrays that compiled kernels
+    return carry float64 dtypes that are not numpy's own object, which would send each call through
+    the loader's slow table lookup (~5 µs)."""
     global _DENSE
     if _DENSE is None:
+        from ...kernels.loader import exact
         from . import dense
 
-        _DENSE = dense
+        _DENSE = SimpleNamespace(**{name: exact(getattr(dense, name)) for name in _KERNELS})
     return _DENSE
 
 

@@ -100,8 +100,10 @@ def _lu_solve_transposed(LU, piv, b):
 
 
 @kernel
-def hopf_bordered(A, kappa, B, C):
-    """``VW`` (see the module): M = [[A² + κI, B], [Cᵀ, 0]], M [V; G] = [0; I₂], Mᵀ [W; H] = [0; I₂]."""
+def hopf_bordered(A, kappa, B, C, out):
+    """``out`` ← ``VW`` (see the module; (n + 2, 8)): M = [[A² + κI, B], [Cᵀ, 0]], M [V; G] = [0; I₂],
+    Mᵀ [W; H] = [0; I₂]. (Outputs go to arrays the caller made: a new array returned by a compiled
+    kernel costs microseconds to box.)"""
     n = A.shape[0]
     m = n + 2
     M = np.zeros((m, m))
@@ -119,12 +121,12 @@ def hopf_bordered(A, kappa, B, C):
         M[i, n + 1] = B[i, 1]
         M[n, i] = C[i, 0]
         M[n + 1, i] = C[i, 1]
-    out = np.zeros((m, 8))
+    out[:, :] = 0.0
     out[n, 2] = big
     piv = np.empty(m, dtype=np.int64)
     if not _lu(M, piv):
         out[n + 1, 2] = 1.0
-        return out
+        return
     b = np.empty(m)
     for col in range(2):
         for transposed in range(2):
@@ -140,7 +142,6 @@ def hopf_bordered(A, kappa, B, C):
                     out[i, col] = b[i]
     if not (_gram_schmidt(out, 2, 4, n) and _gram_schmidt(out, 0, 6, n)):
         out[n + 1, 3] = 1.0
-    return out
 
 
 @jitable
@@ -442,3 +443,245 @@ def first_lyapunov_plane(A, omega, qp, VW, j, DE, P, eps):
             pBc += p[i] * Bq[i, a]
         value += p[a].conjugate() * cq[a] - 2.0 * pB * h11[a] + pBc.conjugate() * b_qq[a]
     return value.real / (2.0 * omega)
+
+
+# -- l1 by differences of F (models without exact Jacobians): normal_form.first_lyapunov's stencils --
+@jitable
+def _size(X, scale, v, n):
+    """max_i |v_i| / (|X_i| + scale_i) over the states, 1 for v = 0 (the scaling of the stencils)."""
+    size = 0.0
+    for i in range(n):
+        size = max(size, abs(v[i]) / (abs(X[i]) + scale[i]))
+    return 1.0 if size == 0.0 else size
+
+
+@jitable
+def _stencil_step(X, scale, v, n, delta):
+    """(step, zero): ``delta`` over :func:`_size` of v, and whether v = 0 (step 1, form 0)."""
+    size = 0.0
+    for i in range(n):
+        size = max(size, abs(v[i]) / (abs(X[i]) + scale[i]))
+    if size == 0.0:
+        return 1.0, True
+    return delta / size, False
+
+
+@jitable
+def _fill(points, col, X, v, factor, n):
+    """points[:, col] ← X + factor·v on the states."""
+    for i in range(X.shape[0]):
+        points[i, col] = X[i]
+    for i in range(n):
+        points[i, col] += factor * v[i]
+
+
+@jitable
+def _second_stencil(points, start, X, scale, V, n, delta, t, zero):
+    """B(v, v) stencil of the columns of V (m of them) at ``start``: X, X + t v (m), X − t v (m)
+    (:meth:`normal_form.Forms.second_stencil`); t, zero ← the steps."""
+    m = V.shape[1]
+    for k in range(m):
+        t[k], zero[k] = _stencil_step(X, scale, V[:, k], n, delta)
+    _fill(points, start, X, V[:, 0], 0.0, n)
+    for k in range(m):
+        _fill(points, start + 1 + k, X, V[:, k], t[k], n)
+        _fill(points, start + 1 + m + k, X, V[:, k], -t[k], n)
+
+
+@jitable
+def _second_from(vals, start, m, t, zero, out):
+    """out[:, k] ← B(v_k, v_k) from the values of :func:`_second_stencil`."""
+    n = vals.shape[0]
+    for k in range(m):
+        for i in range(n):
+            if zero[k]:
+                out[i, k] = 0.0
+            else:
+                out[i, k] = (vals[i, start + 1 + k] + vals[i, start + 1 + m + k] - 2.0 * vals[i, start]) / (t[k] * t[k])
+
+
+@jitable
+def _bilinear_directions(X, scale, U, V, n, D, su, sv):
+    """The directions [Un + Vn, Un − Vn] (D, 2m columns) of B(u, v) by polarisation of the normalised
+    u/su, v/sv (:meth:`normal_form.Forms.bilinear_stencil`)."""
+    m = U.shape[1]
+    for k in range(m):
+        su[k] = _size(X, scale, U[:, k], n)
+        sv[k] = _size(X, scale, V[:, k], n)
+        for i in range(n):
+            a, b = U[i, k] / su[k], V[i, k] / sv[k]
+            D[i, k] = a + b
+            D[i, m + k] = a - b
+
+
+@jitable
+def _first_stage(X, qp, n):
+    """(qa, qb, the third-derivative directions [qa, qb, qa + qb, qa − qb])."""
+    qa = np.empty(n)
+    qb = np.empty(n)
+    for i in range(n):
+        qa[i] = qp[0, i].real
+        qb[i] = qp[0, i].imag
+    T = np.empty((n, 4))
+    for i in range(n):
+        T[i, 0], T[i, 1], T[i, 2], T[i, 3] = qa[i], qb[i], qa[i] + qb[i], qa[i] - qb[i]
+    return qa, qb, T
+
+
+@kernel
+def lyapunov_points_first(X, qp, scale, d2, d3, points):
+    """``points`` (N + 2, 26): the stencils of B(qa, qa), B(qb, qb) (5), B(qa, qb) (5) and C(v, v, v)
+    of v = qa, qb, qa ± qb (16) of :func:`~airship_cli.continuation.normal_form.first_lyapunov`."""
+    n = qp.shape[1]
+    qa, qb, T = _first_stage(X, qp, n)
+    t = np.empty(4)
+    zero = np.empty(4, dtype=np.bool_)
+    S = np.empty((n, 2))
+    S[:, 0], S[:, 1] = qa, qb
+    _second_stencil(points, 0, X, scale, S, n, d2, t, zero)
+    D = np.empty((n, 2))
+    su, sv = np.empty(1), np.empty(1)
+    _bilinear_directions(X, scale, S[:, :1], S[:, 1:], n, D, su, sv)
+    _second_stencil(points, 5, X, scale, D, n, d2, t, zero)
+    for k in range(4):
+        t[k], zero[k] = _stencil_step(X, scale, T[:, k], n, d3)
+        tv = np.empty(n)
+        for i in range(n):
+            tv[i] = T[i, k] * t[k]
+        _fill(points, 10 + k, X, tv, 2.0, n)
+        _fill(points, 14 + k, X, tv, 1.0, n)
+        _fill(points, 18 + k, X, tv, -1.0, n)
+        _fill(points, 22 + k, X, tv, -2.0, n)
+
+
+@kernel
+def lyapunov_points_second(X, qp, scale, d2, d3, A, omega, vals, work, points):
+    """From the values ``vals`` (n, 26) at :func:`lyapunov_points_first`'s points: ``work`` (3, n) ←
+    C(q, q, q̄), h11 = A⁻¹B(q, q̄), h20 = (2iωI − A)⁻¹B(q, q), and ``points`` (N + 2, 25) ← the stencil of
+    the six B(u, v) of B(q, h11), B(q̄, h20). False where A or 2iωI − A is singular."""
+    n = qp.shape[1]
+    qa, qb, T = _first_stage(X, qp, n)
+    t = np.empty(12)
+    zero = np.empty(12, dtype=np.bool_)
+    S = np.empty((n, 2))
+    S[:, 0], S[:, 1] = qa, qb
+    for k in range(2):
+        t[k], zero[k] = _stencil_step(X, scale, S[:, k], n, d2)
+    b2 = np.empty((n, 2))
+    _second_from(vals, 0, 2, t, zero, b2)
+    D = np.empty((n, 2))
+    su, sv = np.empty(1), np.empty(1)
+    _bilinear_directions(X, scale, S[:, :1], S[:, 1:], n, D, su, sv)
+    for k in range(2):
+        t[k], zero[k] = _stencil_step(X, scale, D[:, k], n, d2)
+    bp = np.empty((n, 2))
+    _second_from(vals, 5, 2, t, zero, bp)
+    c3 = np.empty((n, 4))
+    for k in range(4):
+        t[k], zero[k] = _stencil_step(X, scale, T[:, k], n, d3)
+        for i in range(n):
+            c3[i, k] = 0.0 if zero[k] else (vals[i, 10 + k] - 2.0 * vals[i, 14 + k] + 2.0 * vals[i, 18 + k]
+                                            - vals[i, 22 + k]) / (2.0 * t[k] ** 3)
+    b_qqbar = np.empty(n)
+    b_qq = np.empty(n, dtype=np.complex128)
+    for i in range(n):
+        b_ab = (bp[i, 0] - bp[i, 1]) * (su[0] * sv[0] / 4.0)
+        c_aab = (c3[i, 2] - c3[i, 3] - 2.0 * c3[i, 1]) / 6.0
+        c_abb = (c3[i, 2] + c3[i, 3] - 2.0 * c3[i, 0]) / 6.0
+        b_qqbar[i] = b2[i, 0] + b2[i, 1]
+        b_qq[i] = complex(b2[i, 0] - b2[i, 1], 2.0 * b_ab)
+        work[0, i] = complex(c3[i, 0] + c_abb, c_aab + c3[i, 1])
+    M = np.empty((n, n))
+    M[:, :] = A
+    piv = np.empty(n, dtype=np.int64)
+    if not _lu(M, piv):
+        return False
+    _lu_solve(M, piv, b_qqbar)
+    S2 = np.empty((n, n), dtype=np.complex128)
+    for i in range(n):
+        for a in range(n):
+            S2[i, a] = -A[i, a]
+        S2[i, i] += 2j * omega
+    if not _lu(S2, piv):
+        return False
+    _lu_solve(S2, piv, b_qq)
+    for i in range(n):
+        work[1, i] = b_qqbar[i]
+        work[2, i] = b_qq[i]
+    U, V = _second_pairs(qa, qb, work, n)
+    D2 = np.empty((n, 12))
+    su6, sv6 = np.empty(6), np.empty(6)
+    _bilinear_directions(X, scale, U, V, n, D2, su6, sv6)
+    _second_stencil(points, 0, X, scale, D2, n, d2, t, zero)
+    return True
+
+
+@jitable
+def _second_pairs(qa, qb, work, n):
+    """U = [qa, qb, qa, qb, qa, qb], V = [h11, h11, hc, hd, hd, hc] (h20 = hc + i hd)."""
+    U = np.empty((n, 6))
+    V = np.empty((n, 6))
+    for i in range(n):
+        h11, hc, hd = work[1, i].real, work[2, i].real, work[2, i].imag
+        U[i, 0], U[i, 1], U[i, 2], U[i, 3], U[i, 4], U[i, 5] = qa[i], qb[i], qa[i], qb[i], qa[i], qb[i]
+        V[i, 0], V[i, 1], V[i, 2], V[i, 3], V[i, 4], V[i, 5] = h11, h11, hc, hd, hd, hc
+    return U, V
+
+
+@kernel
+def lyapunov_from_points(X, qp, scale, d2, omega, work, vals):
+    """l1 from the values ``vals`` (n, 25) at the points of :func:`lyapunov_points_second`:
+    Re[p̄ᵀC(q, q, q̄) − 2p̄ᵀB(q, h11) + p̄ᵀB(q̄, h20)] / (2ω)."""
+    n = qp.shape[1]
+    qa = np.empty(n)
+    qb = np.empty(n)
+    for i in range(n):
+        qa[i] = qp[0, i].real
+        qb[i] = qp[0, i].imag
+    U, V = _second_pairs(qa, qb, work, n)
+    D = np.empty((n, 12))
+    su, sv = np.empty(6), np.empty(6)
+    _bilinear_directions(X, scale, U, V, n, D, su, sv)
+    t = np.empty(12)
+    zero = np.empty(12, dtype=np.bool_)
+    for k in range(12):
+        t[k], zero[k] = _stencil_step(X, scale, D[:, k], n, d2)
+    b2 = np.empty((n, 12))
+    _second_from(vals, 0, 12, t, zero, b2)
+    value = 0j
+    for i in range(n):
+        b = np.empty(6)
+        for k in range(6):
+            b[k] = (b2[i, k] - b2[i, 6 + k]) * (su[k] * sv[k] / 4.0)
+        b_q_h11 = complex(b[0], b[1])
+        b_qbar_h20 = complex(b[2] + b[3], b[4] - b[5])
+        pc = qp[1, i].conjugate()
+        value += pc * work[0, i] - 2.0 * pc * b_q_h11 + pc * b_qbar_h20
+    return value.real / (2.0 * omega)
+
+
+@kernel
+def fold_bordered(Fu, b, c, out):
+    """``out`` (N + 2, 2) ← column 0 = [v; g] of [[F_u, b], [cᵀ, 0]] [v; g] = [0; 1], column 1 = [w; h]
+    of the transposed system (:func:`.bordered.fold_solve`), ``out[N + 1, 0]`` = 1 where the bordered
+    matrix is singular (0 otherwise)."""
+    N = Fu.shape[0]
+    M = np.zeros((N + 1, N + 1))
+    for i in range(N):
+        for k in range(N):
+            M[i, k] = Fu[i, k]
+        M[i, N] = b[i]
+        M[N, i] = c[i]
+    out[:, :] = 0.0
+    piv = np.empty(N + 1, dtype=np.int64)
+    if not _lu(M, piv):
+        out[N + 1, 0] = 1.0
+        return
+    x = np.zeros(N + 1)
+    y = np.zeros(N + 1)
+    x[N] = y[N] = 1.0
+    _lu_solve(M, piv, x)
+    _lu_solve_transposed(M, piv, y)
+    for i in range(N + 1):
+        out[i, 0] = x[i]
+        out[i, 1] = y[i]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -14,12 +15,20 @@ from .problem import TwoParameterEvaluator
 
 @dataclass
 class FoldPoint:
-    """F, J and the bordered solution at one X; the derivative along v when first needed."""
+    """X, F, J and the bordered solution at one X, the unit null vectors q = v/|v|, p = w/|w|;
+    the derivative along v when first needed."""
 
+    X: np.ndarray
     F: np.ndarray
     J: np.ndarray
     sol: FoldSolution
+    q: np.ndarray
+    p: np.ndarray
+    v_norm: float
     D_v: np.ndarray | None = None
+
+
+_F64 = np.float64
 
 
 class FoldSystem(AugmentedSystem):
@@ -41,20 +50,38 @@ class FoldSystem(AugmentedSystem):
         return pt.J, pt.sol
 
     def _at(self, X: np.ndarray) -> FoldPoint:
-        """F(X), J(X) (from one call where the problem allows) and the bordered solution, cached."""
-        def compute():
-            F, J = self.ev.f_and_jacobian(X)
-            return FoldPoint(F, J, fold_solve(J[:, :self.N], self.b, self.c))
-        return self.cached(X, compute)
+        """F(X), J(X) (from one call where the problem allows), the bordered solution and the unit
+        null vectors, cached (on X's bytes: those of U and p2 one after the other)."""
+        pt = self._cache.get(X.tobytes())
+        return self._compute(X.copy()) if pt is None else pt
+
+    def _at_U(self, U: np.ndarray, p2: float) -> FoldPoint:
+        """:meth:`_at` of X = [U, p2]."""
+        pt = self._cache.get(U.tobytes() + _F64(p2).tobytes())
+        if pt is None:
+            X = np.empty(U.shape[0] + 1)
+            X[:-1], X[-1] = U, p2
+            pt = self._compute(X)
+        return pt
+
+    def _compute(self, X: np.ndarray) -> FoldPoint:
+        F, J = self.ev.f_and_jacobian(X)
+        sol = fold_solve(J[:, :self.N], self.b, self.c)
+        v_norm, w_norm = math.sqrt(sol.v.dot(sol.v)), math.sqrt(sol.w.dot(sol.w))
+        return self.store(X.tobytes(), FoldPoint(X, F, J, sol, sol.v / v_norm, sol.w / w_norm, v_norm))
 
     def residual(self, U: np.ndarray, p2: float) -> np.ndarray:
-        pt = self._at(np.append(U, p2))
-        return np.append(pt.F, pt.sol.g)
+        pt = self._at_U(U, p2)
+        out = np.empty(self.N + 1)
+        out[:self.N], out[self.N] = pt.F, pt.sol.g
+        return out
 
     def jacobian(self, U: np.ndarray, p2: float) -> np.ndarray:
-        X = np.append(U, p2)
-        pt = self._at(X)
-        return np.vstack([pt.J, -(pt.sol.w @ self._derivative(X, pt))])
+        pt = self._at_U(U, p2)
+        out = np.empty((self.N + 1, self.N + 2))
+        out[:self.N] = pt.J
+        out[self.N] = -(pt.sol.w @ self._derivative(pt.X, pt))
+        return out
 
     def _derivative(self, X: np.ndarray, pt: FoldPoint) -> np.ndarray:
         """(∂/∂ε) J(X + ε v̂) along the null vector v (cached with the point)."""
@@ -63,30 +90,27 @@ class FoldSystem(AugmentedSystem):
         return pt.D_v
 
     def adapt(self, U: np.ndarray, p2: float) -> None:
-        _, sol = self.point(np.append(U, p2))
-        self.b = sol.w / np.linalg.norm(sol.w)
-        self.c = sol.v / np.linalg.norm(sol.v)
+        pt = self._at_U(U, p2)
+        self.b, self.c = pt.p, pt.q
         self.clear()
 
     # -- codimension-2 test functions and coefficients -------------------------------------
     def null_vectors(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(q, p): unit right and left null vectors of F_u (orientation follows the borders)."""
-        _, sol = self.point(X)
-        return sol.v / np.linalg.norm(sol.v), sol.w / np.linalg.norm(sol.w)
+        pt = self._at(X)
+        return pt.q, pt.p
 
     def cusp_test(self, U: np.ndarray, p2: float) -> float:
         """pᵀ B(q, q): the quadratic coefficient of the fold, zero at a cusp. With Jacobians exact
         to rounding and no analytic derivatives, B(q, q) = D_v q/|v| from the derivative the
         system's Jacobian already took along v (no call of its own)."""
-        X = np.append(U, p2)
-        q, p = self.null_vectors(X)
+        pt = self._at_U(U, p2)
+        q, p = pt.q, pt.p
         if self.ev.exact_jacobian and self.ev.problem.derivative is None:
-            pt = self._at(X)
-            v_norm = float(np.linalg.norm(pt.sol.v))
-            return float(p @ (self._derivative(X, pt)[:, :self.N] @ q)) / v_norm
-        return float(np.real(p @ MultilinearForms(self.ev, X)(q, q)))
+            return float(p @ (self._derivative(pt.X, pt)[:, :self.N] @ q)) / pt.v_norm
+        return float(np.real(p @ MultilinearForms(self.ev, pt.X)(q, q)))
 
     def bt_test(self, U: np.ndarray, p2: float) -> float:
         """pᵀq: zero where the null vector is also in the range (a Jordan block, BT)."""
-        q, p = self.null_vectors(np.append(U, p2))
-        return float(p @ q)
+        pt = self._at_U(U, p2)
+        return float(pt.p @ pt.q)

@@ -10,6 +10,7 @@ those derivatives and q, p from the bordered planes (:mod:`.plane`), no eigen-so
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -43,6 +44,7 @@ class RestSpectrumEvent(Event):
         return float(self.of_rest(self.system.recorded_rest(rec))) - self.value
 
 OFF_CURVE_TOL = 1e-6
+THIRD_STEP = np.finfo(float).eps ** 0.2  # third differences of F (as normal_form's)
 _F64 = np.float64
 
 
@@ -309,13 +311,33 @@ class HopfSystem(AugmentedSystem):
         P = self.ev.directional(points, dirs)
         return float(dense.first_lyapunov_plane(pt.A, omega, qp, pt.sol.VW, j, pt.DE, P[:n], eps))
 
+    def _difference_lyapunov(self, pt: HopfPoint, omega: float) -> float | None:
+        """l1 by differences of F (Jacobians that are differences themselves): the stencils of
+        :func:`~airship_cli.continuation.normal_form.first_lyapunov` with q, p from the planes, by
+        three compiled calls around its two batched calls of F; None where the planes hold no complex
+        pair, NaN where A or 2iωI − A is singular."""
+        N, n, scale = self.N, self.n, self.ev.scale
+        dense = _dense()
+        qp = np.empty((2, n), dtype=complex)
+        if not dense.critical_pair(pt.A, pt.sol.VW, pt.X, scale, SECOND_STEP, qp, np.empty((N + 2, 8)),
+                                   np.empty((N, 8)), np.empty(2)):
+            return None
+        points, work = np.empty((N + 2, 26)), np.empty((3, n), dtype=complex)
+        dense.lyapunov_points_first(pt.X, qp, scale, SECOND_STEP, THIRD_STEP, points)
+        values = self.ev.f_batch(points)[:n]
+        points = np.empty((N + 2, 25))
+        if not dense.lyapunov_points_second(pt.X, qp, scale, SECOND_STEP, THIRD_STEP, pt.A, omega, values, work,
+                                            points):
+            return math.nan
+        return float(dense.lyapunov_from_points(pt.X, qp, scale, SECOND_STEP, omega, work, self.ev.f_batch(points)[:n]))
+
     def _first_lyapunov(self, pt: HopfPoint) -> float:
         omega = float(np.sqrt(pt.kappa))
         if self.ev.problem.derivative is not None:
             return hopf_terms(pt.A, omega, StateForms(MultilinearForms(self.ev, pt.X), self.n)).l1
         (_, j), (_, k) = self.entries
-        if self._l1_in_plane and j == k:
-            value = self._column_lyapunov(pt, j, omega)
+        if j == k:
+            value = self._column_lyapunov(pt, j, omega) if self._l1_in_plane else self._difference_lyapunov(pt, omega)
             if value is not None:
                 return value
             return first_lyapunov(self.ev, pt.X, pt.A, omega)
