@@ -239,6 +239,21 @@ def _run(ev: Evaluator, X: np.ndarray, t: np.ndarray, J: np.ndarray, st: Continu
     return out.finish(stop, message)
 
 
+def _min_step_stop(ev: Evaluator, prev: PointRecord, min_step: float) -> tuple[StopReason, str]:
+    """MIN_STEP, or NON_FINITE when the model's residual or Jacobian is NaN/inf at the last predictor
+    (the corrector failed because of the non-finite values, as docs/results.md promises)."""
+    where = ev.problem.describe_parameter(prev.X[-1], '.10g')
+    ahead = prev.X + min_step * prev.t
+    with np.errstate(all="ignore"):
+        finite = np.isfinite(ev.f(ahead)).all() and np.isfinite(ev.jacobian(ahead)).all()
+    if not finite:
+        return StopReason.NON_FINITE, (f"the model gave non-finite values (NaN or inf) beyond "
+                                       f"{ev.problem.parameter_name} = {where}: the corrector failed there "
+                                       "at the minimum step on them")
+    return StopReason.MIN_STEP, f"the corrector failed at the minimum step {min_step:g} after " \
+        f"{ev.problem.parameter_name} = {where}"
+
+
 def _points(ev: Evaluator, loc: Locator, out: _Builder, prev: PointRecord, X: np.ndarray, t: np.ndarray,
             st: ContinuationSettings):
     """The points of the branch from ``prev`` on (added to ``out``); returns (stop reason, message)."""
@@ -269,9 +284,7 @@ def _points(ev: Evaluator, loc: Locator, out: _Builder, prev: PointRecord, X: np
         if not records:
             step = _step(ev, loc, prev, h, st, cos_max)
             if step is None:
-                stop = StopReason.MIN_STEP
-                message = (f"the corrector failed at the minimum step {st.min_step:g} after "
-                           f"{name} = {ev.problem.describe_parameter(prev.X[-1], '.10g')}")
+                stop, message = _min_step_stop(ev, prev, st.min_step)
                 break
             X, J, factors, t, it, h, cos_turn = step
             cur = loc.analyze(X, t, J, factors, h, it, finite=True)

@@ -147,12 +147,24 @@ def test_closed_branch_is_detected_and_both_folds_located():
 
 
 def test_failure_at_minimum_step_is_the_stop_reason():
-    problem = Problem(residual=lambda u, lam: u - lam if lam < 1.0 else u * np.nan, n_unknowns=1)
+    # beyond λ = 1 the residual is finite but has no root (u² + 1): the corrector fails on finite values
+    problem = Problem(residual=lambda u, lam: u - lam if lam < 1.0 else u * u + 1.0, n_unknowns=1)
     branch = continue_branch(problem, [0.0], 0.0, ContinuationSettings(
         initial_step=0.1, min_step=1e-4, max_step=0.1, max_points=1000))
     assert branch.stop_reason is StopReason.MIN_STEP
     assert 0.99 < branch.parameter[-1] < 1.0
     assert "minimum step" in branch.message
+
+
+def test_a_corrector_failing_on_nan_at_the_minimum_step_stops_non_finite():
+    """New-user trial 6: a model NaN beyond λ = 1 stopped as MIN_STEP with no word of NaN; docs/results.md
+    promises NON_FINITE (the points before kept)."""
+    problem = Problem(residual=lambda u, lam: u - lam if lam < 1.0 else u * np.nan, n_unknowns=1)
+    branch = continue_branch(problem, [0.0], 0.0, ContinuationSettings(
+        initial_step=0.1, min_step=1e-4, max_step=0.1, max_points=1000))
+    assert branch.stop_reason is StopReason.NON_FINITE
+    assert 0.99 < branch.parameter[-1] < 1.0 and np.isfinite(branch.unknowns).all()
+    assert "non-finite values (NaN or inf) beyond" in branch.message
 
 
 def test_parameter_min_bound_reached_exactly_going_down():
