@@ -15,7 +15,7 @@ from airship_cli import model
 from airship_cli.continuation.periodic.mesh import Mesh
 from airship_cli.errors import ConvergenceError, InputError, ScenarioError
 from airship_cli.maneuver import build_problem, run_continuation
-from airship_cli.maneuver.analysis import designed_points
+from airship_cli.maneuver.analysis import designed_points, is_held
 from airship_cli.maneuver.convert import feasibility
 from airship_cli.maneuver.result import NO_MARGIN
 from airship_cli.maneuver.trims import branch_unknowns, correct_trim, trim_at, trim_at_point, trim_at_special
@@ -24,7 +24,7 @@ from airship_cli.results import read_result
 from airship_cli.scenario import scenario_from_text
 from airship_cli.simulation.scenario_cache import cached_scenario
 from airship_cli.simulation.spec import BranchSource, Pick, ScheduleRef, TrimRef, Where
-from airship_cli.units import DisplayText
+from airship_cli.units import DisplayText, display_text
 
 _CACHE: dict[tuple, object] = {}
 ORBIT_SAMPLES = 256   # phases of a stored cycle a flight from it is measured against (0.4 % of a period apart)
@@ -274,6 +274,20 @@ def _trim(mp, u, lam, label: str) -> Trim:
 # schedules
 
 
+def _check_swept(ref: ScheduleRef, branch, axis: np.ndarray, rows: np.ndarray) -> None:
+    """A schedule against a quantity held along the branch (the density of a fixed-density scenario)
+    has no axis: say so, not that the branch is 'not monotone' in it."""
+    mask = np.zeros(axis.shape, bool)
+    mask[rows] = True
+    if not is_held(axis, mask):
+        return
+    value = display_text(float(axis[rows[0]]), branch.column(ref.against)[1])
+    raise _fail(ref.where, f"the scenario of {ref.source.label} is not swept in {ref.against}: {ref.against} is "
+                f"held at {value} along its branch (swept in {branch.parameter_name}); a schedule against "
+                f"{ref.against} needs a scenario swept in density or altitude (continuation.parameter: "
+                "density_kgpm3, altitude_m)")
+
+
 def resolve_schedule(ref: ScheduleRef) -> Schedule:
     """The control table of a schedule, monotone increasing on its axis."""
     if ref.against == "time":
@@ -289,6 +303,7 @@ def resolve_schedule(ref: ScheduleRef) -> Schedule:
         rows = rows[(axis >= ref.range[0]) & (axis <= ref.range[1])]
     if rows.size < 2:
         raise _fail(ref.where, f"fewer than two branch points in the {ref.against} range")
+    _check_swept(ref, branch, axis, rows)
     steps = np.diff(axis[rows])
     if np.all(steps < 0):
         rows = rows[::-1]

@@ -101,10 +101,10 @@ def test_controls_saturate_at_the_vehicle_limits():
     assert any("rudder saturated" in n for n in run.phases[0].notes)
 
 
-def test_a_non_monotone_schedule_is_refused(tmp_path):
+def test_a_schedule_against_a_quantity_the_branch_holds_is_refused_as_not_swept(tmp_path):
     from airship_cli.errors import ScenarioError
     phases = "- {name: s, schedule: {scenario: straight_level.yaml, against: altitude}, until: {time_s: 5}}\n"
-    with pytest.raises(ScenarioError, match="fewer than two|not monotone"):
+    with pytest.raises(ScenarioError, match="straight_level.yaml is not swept in altitude: altitude is held at"):
         fly(sim_text(STABLE_LEVEL, phases))
 
 
