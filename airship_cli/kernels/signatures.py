@@ -95,6 +95,10 @@ EXPORTS: dict[str, tuple[Variant, ...]] = {
     f"{_DENSE}:lyapunov_points_second": _one(B1, F8_1, C16_2, F8_1, F8, F8, F8_2, F8, F8_2, C16_2, F8_2),
     f"{_DENSE}:lyapunov_from_points": _one(F8, F8_1, C16_2, F8_1, F8, F8, C16_2, F8_2),
     f"{_DENSE}:fold_bordered": _one("void", F8_2, F8_1, F8_1, F8_2),
+    f"{_DENSE}:difference_columns": _one("void", F8_2, F8_1, F8, F8_2),
+    f"{_DENSE}:difference_jacobians": _one("void", F8_2, F8_2, F8_1, F8, F8_3),
+    f"{_DENSE}:directional_points": _one("void", F8_1, F8_2, F8_1, F8, F8_1, F8_2, F8_1),
+    f"{_DENSE}:directional_from": _one("void", F8_2, F8_1, F8_1, I8, F8_2, F8_2),
 }
 
 

@@ -71,7 +71,8 @@ def hopf_solve(A: np.ndarray, kappa: float, B: np.ndarray, C: np.ndarray) -> Hop
 
 _DENSE = None
 _KERNELS = ("hopf_bordered", "derivative_points", "hopf_rows", "critical_pair", "first_lyapunov_plane",
-            "lyapunov_points_first", "lyapunov_points_second", "lyapunov_from_points", "fold_bordered")
+            "lyapunov_points_first", "lyapunov_points_second", "lyapunov_from_points", "fold_bordered",
+            "difference_columns", "difference_jacobians", "directional_points", "directional_from")
 
 
 def _dense():

@@ -685,3 +685,79 @@ def fold_bordered(Fu, b, c, out):
     for i in range(N + 1):
         out[i, 0] = x[i]
         out[i, 1] = y[i]
+
+
+# -- finite differences of F (models without a Jacobian) ---------------------------------------------
+@kernel
+def difference_columns(Xs, scale, step, cols):
+    """The central-difference columns of the Jacobians at the columns of ``Xs`` (m, k), steps
+    h = step·(|X| + scale) (:meth:`~airship_cli.continuation.problem.Evaluator.jacobians`): ``cols``
+    (m, k·2m) ← X + h_d e_d (d < m), X − h_d e_d, point after point; with k·(2m + 1) columns the k
+    points themselves follow."""
+    m, k = Xs.shape
+    for j in range(k):
+        for d in range(2 * m):
+            c = j * 2 * m + d
+            for i in range(m):
+                cols[i, c] = Xs[i, j]
+            x = Xs[d % m, j]
+            h = step * (abs(x) + scale[d % m])
+            cols[d % m, c] = x + h if d < m else x - h
+    if cols.shape[1] > 2 * m * k:
+        for j in range(k):
+            for i in range(m):
+                cols[i, 2 * m * k + j] = Xs[i, j]
+
+
+@kernel
+def difference_jacobians(values, Xs, scale, step, J):
+    """``J`` (k, N, m) ← (F(X + h_d e_d) − F(X − h_d e_d)) / ((X + h_d) − (X − h_d)) from the ``values``
+    (N, ≥ k·2m) at the columns of :func:`difference_columns`."""
+    m, k = Xs.shape
+    N = values.shape[0]
+    for j in range(k):
+        for d in range(m):
+            x = Xs[d, j]
+            h = step * (abs(x) + scale[d])
+            width = (x + h) - (x - h)
+            for i in range(N):
+                J[j, i, d] = (values[i, j * 2 * m + d] - values[i, j * 2 * m + m + d]) / width
+
+
+@kernel
+def directional_points(X, D, scale, delta, offsets, cols, h):
+    """The stencil columns of k-th derivatives of t ↦ F(u + t d) along the columns d of ``D`` (N, m)
+    (:meth:`.forms.MultilinearForms.directional`): ``h`` (m,) ← δ / max_i |d_i| / (|X_i| + scale_i)
+    (1 for d = 0), ``cols`` (N + 2, L·m) ← X + offsets[o]·h_j·d_j, offset-major."""
+    N, m = D.shape
+    for j in range(m):
+        size = 0.0
+        for i in range(N):
+            size = max(size, abs(D[i, j]) / (abs(X[i]) + scale[i]))
+        h[j] = delta if size == 0.0 else delta / size
+    for o in range(offsets.shape[0]):
+        for j in range(m):
+            c = o * m + j
+            s = offsets[o] * h[j]
+            for i in range(X.shape[0]):
+                cols[i, c] = X[i]
+            for i in range(N):
+                cols[i, c] += D[i, j] * s
+
+
+@kernel
+def directional_from(values, weights, h, order, D, out):
+    """``out`` (N, m) ← Σ_o weights[o]·values[:, o·m + j] / h_j^order (0 for d_j = 0) from the values at
+    the columns of :func:`directional_points`."""
+    N, m = out.shape
+    for j in range(m):
+        zero = True
+        for i in range(D.shape[0]):
+            if D[i, j] != 0.0:
+                zero = False
+        scale = h[j] ** order
+        for i in range(N):
+            s = 0.0
+            for o in range(weights.shape[0]):
+                s += values[i, o * m + j] * weights[o]
+            out[i, j] = 0.0 if zero else s / scale

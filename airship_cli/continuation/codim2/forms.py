@@ -19,6 +19,7 @@ from functools import cache
 
 import numpy as np
 
+from .bordered import _dense
 from .problem import TwoParameterEvaluator
 
 _EPS = np.finfo(float).eps
@@ -43,7 +44,6 @@ class MultilinearForms:
         if not step_factor > 0.0:
             raise ValueError(f"MultilinearForms: step_factor must be positive, got {step_factor!r}")
         self.ev, self.X, self.step_factor = ev, np.asarray(X, dtype=float), float(step_factor)
-        self.weight = np.abs(self.X[:ev.N]) + ev.scale[:ev.N]
 
     @property
     def exact(self) -> bool:
@@ -94,19 +94,18 @@ class MultilinearForms:
         return out
 
     def directional(self, D: np.ndarray, k: int) -> np.ndarray:
-        """k-th derivatives of t ↦ F(u + t d) at 0 for the columns d of D, one batched call."""
+        """k-th derivatives of t ↦ F(u + t d) at 0 for the columns d of D, one batched call (its
+        columns and the stencil's sum by two compiled calls)."""
         ev = self.ev
         offsets, weights = central_stencil(k)
-        size = np.max(np.abs(D) / self.weight[:, None], axis=0)
-        zero = size == 0.0
-        h = self.step_factor * _EPS ** (1.0 / (k + _ACCURACY)) / np.where(zero, 1.0, size)
+        D = np.asarray(D, dtype=float)
         m = D.shape[1]
-        cols = np.repeat(self.X[:, None], m * len(offsets), axis=1)
-        steps = (offsets[:, None] * h[None, :]).reshape(-1)  # offset-major
-        cols[:ev.N] += np.tile(D, (1, len(offsets))) * steps[None, :]
-        values = ev.f_batch(cols).reshape(ev.N, len(offsets), m)
-        out = np.einsum("ikm,k->im", values, weights) / h[None, :] ** k
-        out[:, zero] = 0.0
+        h, cols = np.empty(m), np.empty((self.X.shape[0], m * offsets.shape[0]))
+        dense = _dense()
+        dense.directional_points(self.X, D, ev.scale, self.step_factor * _EPS ** (1.0 / (k + _ACCURACY)), offsets,
+                                 cols, h)
+        out = np.empty((ev.N, m))
+        dense.directional_from(ev.f_batch(cols), weights, h, k, D, out)
         return out
 
 

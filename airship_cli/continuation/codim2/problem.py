@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..problem import Evaluator
+from .bordered import _dense
 
 Residual2 = Callable[[np.ndarray, float, float], np.ndarray]
 Jacobian2 = Callable[[np.ndarray, float, float], np.ndarray]
@@ -105,6 +106,9 @@ class TwoParameterEvaluator(Evaluator):
         """Jacobians at the columns of ``Xs`` as ``(k, N, N + 2)``, in one call when the problem's
         analytic Jacobian is batched."""
         p = self.problem
+        if p.jacobian is None and self.central:
+            self.n_jacobian_evals += Xs.shape[1]
+            return self._differences(Xs, False)[1]
         if p.jacobian is None or not p.batched_jacobian:
             return super().jacobians(Xs)
         self.n_jacobian_evals += Xs.shape[1]
@@ -129,16 +133,23 @@ class TwoParameterEvaluator(Evaluator):
             F = self.f(X)
             return F, self.jacobian(X, F)
         self.n_jacobian_evals += 1
-        m = X.shape[0]
-        h = self.fd_step * (np.abs(X) + self.scale)
-        plus, minus = X + h, X - h
-        idx = np.arange(m)
-        cols = np.empty((m, 2 * m + 1))
-        cols[:] = X[:, None]
-        cols[idx, idx] = plus
-        cols[idx, m + idx] = minus
-        values = self.f_batch(cols)  # the same columns as fd_jacobian's, and X
-        return values[:, 2 * m].copy(), (values[:, :m] - values[:, m:2 * m]) / (plus - minus)
+        values, J = self._differences(X[:, None], True)  # the same columns as fd_jacobian's, and X
+        return values[:, 2 * X.shape[0]].copy(), J[0]
+
+    def _differences(self, Xs: np.ndarray, with_points: bool) -> tuple[np.ndarray, np.ndarray]:
+        """(F at the columns, the (k, N, N + 2) central-difference Jacobians at the k columns of
+        ``Xs``): the columns of :meth:`Evaluator.jacobians` (and, ``with_points``, the points
+        themselves after them) in one batched call of F, built and differenced by two compiled calls
+        (the same numbers)."""
+        dense = _dense()
+        m, k = Xs.shape
+        Xs = np.asarray(Xs, dtype=float)
+        cols = np.empty((m, k * (2 * m + with_points)))
+        dense.difference_columns(Xs, self.scale, float(self.fd_step), cols)
+        values = self.f_batch(cols)
+        J = np.empty((k, self.N, m))
+        dense.difference_jacobians(values, Xs, self.scale, float(self.fd_step), J)
+        return values, J
 
     def directional(self, Xs: np.ndarray, Vs: np.ndarray) -> np.ndarray:
         """∂F/∂u(X_k) · v_k for the columns X_k of ``Xs`` (N + 2, k) and v_k of ``Vs`` (N, k)."""
