@@ -165,20 +165,40 @@ class _Layers:
         return tuple(v for (k, _, _), v in self.layers.items() if k == kind)
 
 
-PROBE_NEAR = 1e-3   # a probe's points this close to a wall (fraction of the plane's height) are not counted
+PROBE_NEAR = 1e-3   # at most this far from a wall (fraction of the plane's height) a probe's point is on it
+
+
+def _chord_tolerance(cells: Cells, j: int, located: np.ndarray) -> float:
+    """How far the walls at column ``j`` lie off a probe's located points that are on them (the polylines'
+    chord error there: a probe crosses the curves between their samples), doubled; at most ``PROBE_NEAR`` of
+    the plane's height (a located point farther from every wall is on none), at least labels' 1e-9."""
+    height = cells.box[1] - cells.box[0]
+    k = min(j, len(cells.order) - 1)
+    at = cells.bounds(k, 0 if k == j else 1)[0][1:]
+    gaps = [float(np.min(np.abs(at - p))) for p in located] if at.size else []
+    return max([2.0 * g for g in gaps if g <= PROBE_NEAR * height] + [1e-9 * height])
+
+
+def _located_row(parameter: np.ndarray, point) -> int:
+    """The row of a located point: ``index + 1`` (after the last point before it), or ``index`` on a piece
+    of the branch stitched in reverse (the down direction), whichever holds its parameter."""
+    rows = [r for r in (point.index + 1, point.index) if 0 <= r < parameter.size]
+    value = getattr(point, "parameter", None)   # a point with its index only: after it
+    return rows[0] if value is None else min(rows, key=lambda r: abs(parameter[r] - value))
 
 
 def _line_labels(cells: Cells, p2: float, branch, probe: bool = False) -> dict[int, str]:
     """:func:`.envelope_cells.labels` of one branch on its line p2 (its located points end visits). A probe's
     line crosses the curves between their samples, where a polyline is off the curve by its chord error: its
-    points within ``PROBE_NEAR`` of a wall end visits as located points do (a located SAT V_max would
+    points within twice that error of a wall end visits as located points do (a located SAT V_max would
     otherwise fall just past the chord, into the cell beyond the limit)."""
     parameter = np.asarray(branch.parameter, dtype=float)
     located = np.zeros(parameter.shape, dtype=bool)
-    located[[sp.index + 1 for sp in branch.special_points if 0 <= sp.index + 1 < parameter.size]] = True
+    located[[_located_row(parameter, sp) for sp in branch.special_points if 0 <= sp.index < parameter.size]] = True
     if probe:
         j = int(np.argmin(np.abs(cells.columns - p2)))
-        located |= cells.locate(j, parameter, PROBE_NEAR * (cells.box[1] - cells.box[0])) == -1
+        tol = _chord_tolerance(cells, j, parameter[located])
+        located |= cells.locate(j, parameter, tol) == -1
     good = np.asarray(branch.stable, dtype=bool) & np.asarray(branch.feasible, dtype=bool)
     return labels(cells, p2, parameter, good, located)
 

@@ -131,3 +131,17 @@ def test_probes_are_written_and_read_back_and_a_file_without_them_still_reads_an
         assert "probes" not in f
     assert read_continuation(old).probes == {}
     assert "curves" in default_figures(read_continuation(old)) and "curves" in default_figures(back)
+
+
+def test_probes_start_off_stop_at_curves_and_leave_the_plane_below_v_max_not_computed():
+    """level_turn_beta stops its branches at V_max: a probe is not started on the V_max curve (it would end
+    there at once on one side and run beyond the limit on the other), and its located V_max point (the first
+    row of its down half, stitched in reverse) ends its visit there: the cell below the V_max curve, which no
+    line enters, stays "not computed" as without probes."""
+    root = Path(__file__).resolve().parents[2] / "scenarios" / "envelopes"
+    path = root / "level_turn_beta.yaml"
+    result = api.run_continuation(api.scenario_from_text(path.read_text(), source=str(path), base_dir=root))
+    assert len(result.probes) == 4
+    assert all("vmax_beta" not in probe.source for probe in result.probes.values())
+    assert all(probe.special_points[0].name == "V_max" for probe in result.probes.values())
+    assert region(result).beyond == ("branch:V_max",)
