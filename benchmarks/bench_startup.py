@@ -8,9 +8,10 @@ warm; ``AIRSHIP_KERNELS=jit``), as ratios measured in the same run:
 
 The JIT floor (the floor + numba + one cached compiled call: numba builds its target context on the
 first call, cached or not) shows what the JIT path cannot beat. Targets of issue 14: `airship --help`
-<= 0.25 s, `airship continue scenarios/level_turn.yaml` <= 0.6 s, `airship simulate scenarios/ascend.yaml`
-<= 1.5 s. Medians of a few runs of the wall time and of the child's CPU time (user + system), which on
-the shared machine is the better estimate of an unloaded run; the load average is printed.
+<= 0.25 s, `airship continue scenarios/level_turn.yaml` <= 0.6 s (with -q and printing its tables),
+`airship simulate scenarios/ascend.yaml` <= 1.5 s. Medians of a few runs of the wall time and of the
+child's CPU time (user + system), which on the shared machine is the better estimate of an unloaded run;
+the load average is printed.
 """
 
 from __future__ import annotations
@@ -62,6 +63,8 @@ def _cases(airship: str, out: str) -> list[tuple[str, list[str], float | None, b
         ("airship validate level_turn", [airship, "validate", str(scenarios / "level_turn.yaml")], None, True),
         ("airship continue level_turn", [airship, "continue", str(scenarios / "level_turn.yaml"), "-o", out,
                                          "--overwrite", "-q"], 0.6, True),
+        ("  ... printing its tables", [airship, "continue", str(scenarios / "level_turn.yaml"), "-o", out,
+                                       "--overwrite"], 0.6, False),
         ("airship simulate ascend", [airship, "simulate", str(scenarios / "ascend.yaml"), "-o", out,
                                      "--overwrite", "-q"], 1.5, True),
     ]
@@ -69,8 +72,11 @@ def _cases(airship: str, out: str) -> list[tuple[str, list[str], float | None, b
 
 def main() -> None:
     airship = str(Path(sys.executable).with_name("airship"))
-    aot_env = {**os.environ, "AIRSHIP_KERNELS": "auto"}
-    jit_env = {**os.environ, "AIRSHIP_KERNELS": "jit"}
+    # as a user runs them: Python's bytecode cache written and read (a sandbox may set PYTHONDONTWRITEBYTECODE,
+    # and every import then compiles its source again: ~0.2 s more per command)
+    user = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    aot_env = {**user, "AIRSHIP_KERNELS": "auto"}
+    jit_env = {**user, "AIRSHIP_KERNELS": "jit"}
     print(f"load average {os.getloadavg()[0]:.2f}; kernels by default: {_kernels_in_use(aot_env)}")
     with tempfile.TemporaryDirectory() as tmp:
         floor_wall, floor = _median([sys.executable, "-c", FLOOR], aot_env, REPEATS)
