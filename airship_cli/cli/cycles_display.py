@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from airship_cli.cli.display import fmt, label, to_display
+from airship_cli.cli.display import fmt, label, time_unit, to_display
 
 
 def _unit_suffix(unit: str) -> str:
@@ -21,7 +21,8 @@ def _specials_text(branch, parameter_unit: str) -> str:
         for s in branch.special_points:
             if s.kind == kind:
                 value, unit = to_display(float(s.parameter), parameter_unit)
-                where.append(f"{'' if s.converged else '~'}{fmt(value)}{_unit_suffix(unit)} (period {fmt(s.period)} s)")
+                where.append(f"{'' if s.converged else '~'}{fmt(value)}{_unit_suffix(unit)} (period {fmt(s.period)} "
+                             f"{time_unit('s', bool(branch.output_names))})")
         out.append(f"{kinds.count(kind)} {kind} at {branch.parameter_name} = {', '.join(where)}")
     return ", ".join(out)
 
@@ -39,6 +40,7 @@ def cycles_summary_line(record) -> str:
         if amp[:, k].max() > 1e-9 * (1.0 + float(np.abs(b.state_max[:, k]).max())))
     specials = _specials_text(b, record.parameter_unit) or "no LPC/PD/NS"
     return (f"cycles {record.name} from {record.source}: {len(b)} cycles, {b.parameter_name} from {fmt(lo)} to "
-            f"{fmt(hi)}{_unit_suffix(unit)}, period {fmt(float(b.period.min()))} to {fmt(float(b.period.max()))} s; "
+            f"{fmt(hi)}{_unit_suffix(unit)}, period {fmt(float(b.period.min()))} to {fmt(float(b.period.max()))} "
+            f"{time_unit('s', bool(b.output_names))}; "
             f"{int(np.sum(b.stable))} stable, {int(np.sum(b.feasible))} feasible; {specials}; largest amplitudes: "
             f"{biggest or 'none'}; stop: {b.stop_reason.value}")

@@ -28,6 +28,15 @@ def label(name: str, si_unit: str, symbols: bool = True) -> str:
     return f"{sym} [{unit}]" if unit not in ("-", "1", "") else sym
 
 
+# a generic model's time is its own (t in the model's equations, not seconds): its time-based units read so
+GENERIC_TIME_UNITS = {"s": "time units", "1/s": "1/time unit", "rad/s": "rad/time unit"}
+
+
+def time_unit(si_unit: str, airship: bool) -> str:
+    """``si_unit`` as the tables write it: an airship's seconds, or a generic model's ``time units``."""
+    return si_unit if airship else GENERIC_TIME_UNITS.get(si_unit, si_unit)
+
+
 def is_airship(branch: TrimBranch) -> bool:
     """An airship branch has controls; a generic model's has none (and no airship symbols)."""
     return bool(branch.control_names)
@@ -85,7 +94,7 @@ def _special_points_page(branch: TrimBranch, cols: list[str], page: int, pages: 
         table.add_column(label(name, _unit_of(branch, name), symbols), justify="right", overflow="fold")
     fields = [f for f in branch_fields(sp.kind for sp in branch.special_points) if f.shown]
     for f in fields:
-        table.add_column(f.heading, justify="right", overflow="fold")
+        table.add_column(f"{f.symbol or f.name} [{time_unit(f.unit, symbols)}]", justify="right", overflow="fold")
     table.add_column("note", overflow="fold")
     for sp in branch.special_points:
         param, _ = to_display(sp.parameter, branch.parameter_unit)

@@ -169,9 +169,10 @@ def quantity(source: Source, name: str, option: str = "--y") -> Quantity:
     try:
         resolved, values, unit, asked = _column(source, name)
     except KeyError:
-        valid = ", ".join(valid_names(source))
-        raise InputError(f"unknown quantity '{name}' in {source.label}; valid names: {valid} (also with a "
-                         "unit suffix, e.g. turn_rate_degps, alpha_rad)", key=option) from None
+        names = valid_names(source)
+        hint = " (also with a unit suffix, e.g. turn_rate_degps, alpha_rad)" if source.symbols else ""
+        raise InputError(f"unknown quantity '{name}' in {source.label}; valid names: {', '.join(names)}{hint}",
+                         key=option) from None
     if source.kind == BRANCH and name == "parameter":
         resolved = source.data.parameter_name
     if source.kind == RUN and resolved == "psi":

@@ -405,8 +405,8 @@ def _airship_density(spec: ScenarioSpec, parameter: Parameter, check: _Checker) 
     return float(density_from_altitude(value * factor))
 
 
-def _airship_start(spec: ScenarioSpec, names: AirshipNames, free: tuple[str, ...],
-                   check: _Checker) -> tuple[dict[str, float], dict[str, float]]:
+def _airship_start(spec: ScenarioSpec, names: AirshipNames, free: tuple[str, ...], check: _Checker,
+                   parameter: Parameter) -> tuple[dict[str, float], dict[str, float]]:
     states: dict[str, float] = {}
     controls: dict[str, float] = {}
     if spec.start is None:
@@ -422,6 +422,11 @@ def _airship_start(spec: ScenarioSpec, names: AirshipNames, free: tuple[str, ...
         path = ("start", "controls", key)
         quantity = check.quantity(path, key, names.controls, "control")
         _once(seen, quantity, path, "given a start value", check)
+        if parameter.kind == "control" and quantity.name == parameter.name:
+            raise check.fail(path, f"'{quantity.name}' is the continuation parameter: its start value is "
+                             f"continuation.start ({parameter.quantity.to_user(parameter.start):g}"
+                             f"{_label(parameter.quantity)}); a start guess is for freed controls "
+                             f"({', '.join(free) or 'none'})")
         if quantity.name not in free:
             raise check.fail(path, f"'{quantity.name}' is not freed; a start guess is for freed controls "
                              f"({', '.join(free) or 'none'})")
@@ -439,7 +444,7 @@ def _airship_scenario(spec: ScenarioSpec, doc: YamlDocument, check: _Checker, ba
     n_constraints = len(constraints) + (parameter.kind == "constraint")
     free = _airship_free(spec, names, parameter, n_constraints, fixed, check)
     density = _airship_density(spec, parameter, check)
-    start_states, start_controls = _airship_start(spec, names, free, check)
+    start_states, start_controls = _airship_start(spec, names, free, check, parameter)
     defaults, default_units = names.default_limits(vehicle)
     limits = _limits(spec, {**names.states, **names.controls, **names.outputs}, check, defaults, default_units)
     system = AirshipSystem(vehicle=vehicle, fixed_controls=fixed, density=density,

@@ -72,9 +72,25 @@ def simulation_from_text(text: str, source: str = "<simulation>", base_dir: Path
 
 
 def simulation_from_document(doc: YamlDocument, base_dir: Path | None = None) -> Simulation:
+    _refuse_other_kinds(doc)
     spec = validate_document(schema.SimulationSpec, doc, ScenarioError)
     base = base_dir if base_dir is not None else Path(doc.source).resolve().parent
     return _Builder(doc, base).build(spec)
+
+
+def _refuse_other_kinds(doc: YamlDocument) -> None:
+    """A continuation scenario or a sweep file given to ``airship simulate``: say which it is (the reverse
+    of the continuation loader's 'fly it with airship simulate'), not that 'kind' is missing."""
+    data = doc.data if isinstance(doc.data, dict) else {}
+    if "kind" in data:
+        return
+    if "base" in data and "vary" in data:
+        raise ScenarioError("this is a sweep file (base + vary), not a simulation file; run it with "
+                            "'airship batch'", source=doc.source, key="vary", line=doc.line_of(("vary",)))
+    if "continuation" in data:
+        raise ScenarioError("this is a continuation scenario (it has a 'continuation' section), not a "
+                            "simulation file (kind: simulation); run it with 'airship continue'",
+                            source=doc.source, key="continuation", line=doc.line_of(("continuation",)))
 
 
 def state_quantities() -> dict[str, str]:

@@ -193,8 +193,10 @@ def _picked_trim(src: _Source, pick: Pick, where: Where, warnings: list[str]) ->
         want = str(pick.value)
         points = [sp for sp in branch.special_points if want in (sp.kind, sp.name)]
         if len(points) <= pick.index:
-            found = ", ".join(f"{sp.kind} {sp.name}".strip() for sp in branch.special_points) or "none"
-            raise _fail(where, f"no special point '{want}' #{pick.index} on the branch (found: {found})")
+            found = ", ".join(sp.kind if sp.name in ("", sp.kind) else f"{sp.kind} {sp.name}"
+                              for sp in branch.special_points) or "none"
+            have = f"{len(points)} '{want}' point(s): index 0 to {len(points) - 1}" if points else f"no '{want}' point"
+            raise _fail(where, f"no special point '{want}' #{pick.index} on the branch ({have}; found: {found})")
         return trim_at_special(mp, points[pick.index])
     if pick.kind == "point":
         i = int(pick.value)

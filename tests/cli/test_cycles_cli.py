@@ -20,7 +20,7 @@ def test_continue_prints_the_cycles_line_and_writes_them(tmp_path):
     assert res.exit_code == 0, res.output
     line = next(x for x in res.output.splitlines() if x.startswith("cycles circles"))
     assert "from main:H1" in line and "13 cycles" in line and "13 stable" in line
-    assert "period 2.0944 to 2.0944 s" in line and "stop: parameter_max" in " ".join(res.output.split())
+    assert "period 2.0944 to 2.0944 time units" in line and "stop: parameter_max" in " ".join(res.output.split())
     with h5py.File(out, "r") as f:
         assert f["cycles/circles/profiles"].shape == (13, 20 * 4 + 1, 2)
         assert f["cycles/circles"].attrs["source"] == "main:H1"

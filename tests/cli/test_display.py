@@ -57,8 +57,9 @@ def test_the_special_points_table_never_drops_a_state():
     from airship_cli.cli.display import special_points_table
 
     text = _text(special_points_table(_generic()), width=80)
-    for name in ("alpha", "aileron", "x3", "x4", "x5", "ω [rad/s]"):
+    for name in ("alpha", "aileron", "x3", "x4", "x5", "ω [rad/"):
         assert name in text, name
+    assert "ω [rad/time unit]" in _text(special_points_table(_generic()), width=200)   # a generic model's own time
     narrow = _text(special_points_table(_generic()), width=40)
     assert "…" not in narrow and "34" in text              # too narrow: cells wrap, nothing is cut
 
