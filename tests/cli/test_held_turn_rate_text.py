@@ -24,3 +24,20 @@ def test_a_held_turn_rate_along_a_curve_reads_held_at_its_value():
 
 def test_a_varying_turn_rate_along_a_curve_reads_as_a_range():
     assert _turns(_curve(np.radians([0.5, 0.8])))[0] == "|turn rate| 0.5 to 0.8 deg/s"
+
+
+def test_the_envelope_figures_edge_box_says_held_at_for_a_constrained_turn_rate():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    from airship_cli.plotting.two_parameter import _write_turns
+
+    ax = Figure().add_subplot()
+    rates = math.radians(0.8) * (1 + np.array([0.0, 2e-15]))
+    turns = {"corners": [], "edges": {"hopf": (rates, np.array([900.0, 950.0])),
+                                      "vmax": (np.radians([0.5, 0.8]), np.array([700.0, 800.0]))}}
+    box = _write_turns(ax, turns, SimpleNamespace(parameter_units=("rad", "kg/m^3")))
+    assert box.get_text().splitlines()[1:] == ["hopf: held at 0.8 deg/s, 900 to 950 m",
+                                               "vmax: 0.5 to 0.8 deg/s, 700 to 800 m"]
