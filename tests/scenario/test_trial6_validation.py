@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import math
 import shutil
-import textwrap
 
 import pytest
 from typer.testing import CliRunner
@@ -19,20 +18,7 @@ from airship_cli.model.atmosphere import MAX_ALTITUDE_M, MIN_ALTITUDE_M, density
 from airship_cli.resources import scenarios_dir
 from airship_cli.scenario import scenario_from_text
 from airship_cli.scenario.domains import density_range
-
-LEVEL = textwrap.dedent("""\
-    name: t
-    vehicle: stratospheric_gertler
-    condition:
-      density_kgpm3: 0.075
-      controls: {tilt_deg: 0.0}
-    continuation:
-      parameter: elevator_deg
-      start: 1.3
-      range: [-2.0, 25.0]
-    constraints: {gamma_deg: 0.0, beta_deg: -25.0, phi_deg: 0.0}
-    free: [throttle, rudder, aileron]
-    """)
+from tests.scenario.test_duplicates_and_altitude import LEVEL  # a level turn: 11 lines, tilt on line 5
 
 
 def load(text: str, base=None):
