@@ -7,7 +7,6 @@ from collections.abc import Iterator
 
 from rich.console import Console
 
-from airship_cli.cli.display import fmt, to_display
 from airship_cli.units import si_label
 
 
@@ -22,6 +21,8 @@ def branch_progress(console: Console, scenario, enabled: bool) -> Iterator[objec
         return
     unit = si_label(scenario.parameter.quantity.dimension)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn  # a bar only
+
+    from airship_cli.cli.display import fmt, to_display  # the tables' module (rich.table): where a bar is shown
 
     columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
                TextColumn("{task.fields[status]}"), TimeElapsedColumn())

@@ -232,3 +232,14 @@ def test_the_command_line_freezes_its_objects_before_the_interpreter_exits():
     assert out.returncode == 0
     assert out.stdout.splitlines()[0].startswith("airship ")
     assert int(out.stdout.split("frozen")[1]) > 10_000
+
+
+def test_a_quiet_continue_loads_no_table_module_and_a_loud_one_does(tmp_path):
+    """The tables (cli/display.py, rich.table) load where they are printed: not for -q, whose one line is
+    the file written."""
+    tables = ("airship_cli.cli.display", "rich.table")
+    argv = ("continue", str(scenarios_dir() / "level_turn.yaml"), "-o", str(tmp_path / "out.h5"), "--overwrite")
+    quiet, loud = _loaded_after(*argv, "-q", also=tables), _loaded_after(*argv, also=tables)
+    assert quiet["code"] == loud["code"] == 0
+    assert not set(quiet["loaded"]) & set(tables)
+    assert set(tables) <= set(loud["loaded"])
