@@ -266,12 +266,19 @@ def _branch_end(branch, high: bool) -> str:
     return ""
 
 
+def _stops_at(parameter: np.ndarray, high: bool) -> bool:
+    """Whether the branch's lowest (``high``-est) parameter is one of its ends (within a row: an end located
+    as a special point), where it stopped, not a fold inside its rows, where it turned back."""
+    row = int(np.argmax(parameter) if high else np.argmin(parameter))
+    return min(row, parameter.size - 1 - row) <= 1
+
+
 def _not_computed(cells: Cells, decided: dict, p2_0: float, branch, curves) -> dict[int, str]:
     """The cells no branch point decides that lie beyond where the computation stopped, with what stopped
     (MATCONT's plane: what was not computed is blank, not "undecided"): a cell that the branch's own line
-    p2 = p2₀ meets past the branch's lowest or highest point (it ended there: a ``stop_at`` limit, its range,
-    ``max_points``), or a cell wholly past the end of a curve stopped inside the plane (on the far side of
-    that end's column from the branch)."""
+    p2 = p2₀ meets past the branch's lowest or highest point when it ended there (a ``stop_at`` limit, its
+    range, ``max_points``; not a fold, where it turned back: undecided), or a cell wholly past the end of a
+    curve stopped inside the plane (on the far side of that end's column from the branch)."""
     out: dict[int, str] = {}
     parameter = np.asarray(branch.parameter, dtype=float)
     lo1, hi1 = float(np.min(parameter)), float(np.max(parameter))
@@ -283,9 +290,9 @@ def _not_computed(cells: Cells, decided: dict, p2_0: float, branch, curves) -> d
         c = int(cells.cell[k][g])
         if decided.get(c, NONE) != NONE or not hi > lo:
             continue
-        if lo < lo1 - tol:
+        if lo < lo1 - tol and _stops_at(parameter, high=False):
             out[c] = "branch:" + _branch_end(branch, high=False)
-        elif hi > hi1 + tol:
+        elif hi > hi1 + tol and _stops_at(parameter, high=True):
             out[c] = "branch:" + _branch_end(branch, high=True)
     extents = cells.extents()
     for column, curve in cells.ends:
