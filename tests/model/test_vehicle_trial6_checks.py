@@ -58,7 +58,8 @@ def test_a_fin_tip_reaching_ahead_of_the_nose_is_refused_naming_the_key():
 def test_heaviness_with_only_the_design_density_is_mass_over_the_design_buoyancy():
     """500 N heavy, design density only: B = ρ·U·g and m = ρ·U + 500/g, the same airship as the file that gives
     both mass keys with that mass (which the buoyancy check accepts); it was m = ρ·U, B = ρ·U·g − 500 N."""
-    only_density = _edited(SHIPPED, ("  mass_kg: 25093.172", "  # no mass_kg"), ("heaviness_N: 0.0", "heaviness_N: 500.0"))
+    only_density = _edited(SHIPPED, ("  mass_kg: 25093.172", "  # no mass_kg"),
+                           ("heaviness_N: 0.0", "heaviness_N: 500.0"))
     vehicle = vehicle_from_text(only_density)
     assert vehicle.params.buoyancy_N == pytest.approx(RHO * U * G, rel=1e-14)
     assert vehicle.params.mass_kg == pytest.approx(RHO * U + 500.0 / G, rel=1e-14)
