@@ -121,7 +121,7 @@ def test_every_whole_yaml_example_of_the_docs_is_valid_as_written(tmp_path, wher
 
 # the shipped scenario each fragment extends (its section replaced by the fragment's)
 _FRAGMENT_BASES = {"cycles": "scenarios/straight_level.yaml", "curves": "scenarios/straight_level.yaml",
-                   "model": "scenarios/examples/lorenz.yaml"}
+                   "model": "scenarios/examples/lorenz.yaml", "envelope": "scenarios/envelopes/level_turn_beta.yaml"}
 
 
 @pytest.mark.parametrize("where, text", _fragments(), ids=[w for w, _ in _fragments()])
