@@ -145,3 +145,25 @@ def test_probes_start_off_stop_at_curves_and_leave_the_plane_below_v_max_not_com
     assert all("vmax_beta" not in probe.source for probe in result.probes.values())
     assert all(probe.special_points[0].name == "V_max" for probe in result.probes.values())
     assert region(result).beyond == ("branch:V_max",)
+
+
+def test_a_hopf_point_of_a_probe_that_no_hopf_curve_passes_near_is_a_warning():
+    from types import SimpleNamespace
+
+    from airship_cli.maneuver.curves import SecondParameter
+    from airship_cli.maneuver.probes import Plane, _unfollowed
+
+    curve = descend_turn().curves["hopf_rho"]
+    second = SecondParameter("density_kgpm3", "density", "density", -1, 1.0, 0.1, "kg/m^3")
+    plane = Plane(second, "density_kgpm3", 0.06, 0.2, (curve,))
+    row = int(np.argmin(np.abs(curve.parameters[:, 1] - 0.15)))
+    on, off = float(curve.parameters[row, 0]), float(curve.parameters[row, 0]) + math.radians(5.0)
+
+    def probe(p1):
+        point = SimpleNamespace(kind="H", parameter=p1)
+        return SimpleNamespace(name="density_kgpm3=0.15", parameter=np.linspace(0.0, 0.5, 11), second_value=0.15,
+                               special_points=(point,), parameter_name="elevator", parameter_unit="rad")
+
+    assert _unfollowed(plane, probe(on)) == []
+    (warning,) = _unfollowed(plane, probe(off))
+    assert "no H curve in the plane passes near" in warning and "density_kgpm3=0.15" in warning
