@@ -153,3 +153,69 @@ def test_dense_kernels_aot_equal_jit_bit_for_bit():
         outs.append((VW, cols, eps, out, DE, qp, points, dirs, eps2, np.array(l1)))
     for a, b in zip(*outs, strict=True):
         assert np.array_equal(a, b)
+
+
+def test_first_lyapunov_by_differences_is_normal_forms_value_with_q_and_p_from_the_planes():
+    """A model without a Jacobian (differences): l1 by the compiled stencils equals
+    normal_form.first_lyapunov's (the same stencils; q, p by inverse iteration there, in another
+    phase: the stencils' points differ, so the two agree to the differences' accuracy, ~1e-7) and the
+    Brusselator's exact value to that accuracy."""
+    from airship_cli.continuation.normal_form import first_lyapunov
+    from tests.continuation.reference import brusselator_l1_exact
+    cell = ex.brusselator_cell()
+    problem = dataclasses.replace(cell, jacobian=None, derivative=None, batched_jacobian=False)
+    for a in (0.7, 1.3, 2.1):
+        ev = TwoParameterEvaluator(problem)
+        X = np.array([a, (1.0 + a * a) / a, 1.0 + a * a, a])
+        system = HopfSystem(ev, X, a)
+        pt = system.at(np.append(X[:-1], a * a), a)
+        got = system._difference_lyapunov(pt, a)
+        assert got == pytest.approx(first_lyapunov(ev, pt.X, pt.A, a), rel=1e-6)
+        assert got == pytest.approx(brusselator_l1_exact(a), rel=1e-6)
+
+
+def test_difference_jacobians_are_the_evaluators_numbers_bit_for_bit():
+    from airship_cli.continuation.problem import Evaluator
+    cell = ex.brusselator_cell()
+    ev = TwoParameterEvaluator(dataclasses.replace(cell, jacobian=None, derivative=None, batched_jacobian=False))
+    Xs = np.array([[0.7, 1.3, 2.0], [2.1, 2.0, 0.4], [1.5, 2.7, 5.0], [0.7, 1.3, 2.0]])
+    reference = Evaluator.jacobians(ev, Xs)          # the engine's differences (numpy)
+    assert np.array_equal(ev.jacobians(Xs), reference)
+    F, J = ev.f_and_jacobian(Xs[:, 0].copy())
+    assert np.array_equal(J, reference[0]) and np.array_equal(F, ev.f(Xs[:, 0].copy()))
+
+
+def test_directional_stencils_match_the_numpy_stencil_and_the_exact_second_derivative():
+    from airship_cli.continuation.codim2.forms import MultilinearForms, central_stencil
+    problem = dataclasses.replace(ex.cusp(), derivative=None)
+    ev = TwoParameterEvaluator(problem)
+    X = np.array([0.4, -0.3, 1.2])                    # x, a, b
+    forms = MultilinearForms(ev, X)
+    D = np.array([[1.0, 0.0, -2.0]])
+    got = forms.directional(D, 2)
+    offsets, weights = central_stencil(2)
+    for j, d in enumerate(D[0]):
+        if d == 0.0:
+            assert got[0, j] == 0.0
+            continue
+        h = np.finfo(float).eps ** (1.0 / 6.0) / (abs(d) / (abs(X[0]) + ev.scale[0]))
+        cols = np.repeat(X[:, None], offsets.size, axis=1)
+        cols[0] += offsets * h * d
+        expected = ev.f_batch(cols)[0] @ weights / h ** 2
+        assert got[0, j] == pytest.approx(expected, rel=1e-13)
+        assert got[0, j] == pytest.approx(-6.0 * X[0] * d * d, rel=1e-7)   # x' = a + b x − x³
+
+
+def test_fold_bordered_solution_solves_both_bordered_systems():
+    from airship_cli.continuation.codim2.bordered import fold_solve
+    for N in (1, 4, 11):
+        Fu, b, c = RNG.standard_normal((N, N)), RNG.standard_normal(N), RNG.standard_normal(N)
+        sol = fold_solve(Fu, b, c)
+        M = np.block([[Fu, b[:, None]], [c[None, :], np.zeros((1, 1))]])
+        rhs = np.zeros(N + 1)
+        rhs[N] = 1.0
+        x, y = np.linalg.solve(M, rhs), np.linalg.solve(M.T, rhs)
+        assert np.allclose(sol.v, x[:N], rtol=0, atol=1e-12) and sol.g == pytest.approx(x[N], abs=1e-12)
+        assert np.allclose(sol.w, y[:N], rtol=0, atol=1e-12)
+    with pytest.raises(np.linalg.LinAlgError):
+        fold_solve(np.zeros((2, 2)), np.zeros(2), np.zeros(2))

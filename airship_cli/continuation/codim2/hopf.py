@@ -6,6 +6,9 @@ A point costs one call of F with its Jacobian (``f_and_jacobian``) per corrector
 is accepted, one batched call of the Jacobians along v_j and A v_j for the system's Jacobian, and
 for the first Lyapunov coefficient (GH) one call of Jacobian-vector products: l1 takes B(q, ·) from
 those derivatives and q, p from the bordered planes (:mod:`.plane`), no eigen-solve or stencils.
+The small dense algebra of each step is one compiled call (:mod:`.dense`); the numpy functions of
+:mod:`.plane` stay the reference and the path of the general case (entries of two columns of G, at
+the start). Without exact Jacobians l1 comes from differences of F, by the same kernels' stencils.
 """
 
 from __future__ import annotations
