@@ -7,6 +7,7 @@ prints. Library errors become clear messages and exit codes here (0 ok, 1 run fa
 from __future__ import annotations
 
 import gc
+import importlib
 import os
 import sys
 import types
@@ -40,8 +41,18 @@ def _no_pydantic_plugins() -> types.ModuleType:
 
     pydantic's own module imports importlib.metadata for the scan even when told to skip it (15-35 ms of
     a start); the one name pydantic imports from it (``pydantic.plugin._schema_validator``) is this."""
-    module = types.ModuleType("pydantic.plugin._loader", "The CLI's pydantic plugin loader: plugins are off.")
+    name = "pydantic.plugin._loader"
+    module = types.ModuleType(name, "The CLI's pydantic plugin loader: plugins are off.")
     module.get_plugins = lambda: ()
+
+    def real_loaders(attribute: str):   # a name this stand-in lacks (another pydantic): pydantic's own module
+        if attribute.startswith("__"):    # what the import system asks of any module (__path__, __file__ …)
+            raise AttributeError(attribute)
+        if sys.modules.get(name) is module:
+            del sys.modules[name]
+        return getattr(importlib.import_module(name), attribute)
+
+    module.__getattr__ = real_loaders
     return module
 
 

@@ -243,3 +243,14 @@ def test_a_quiet_continue_loads_no_table_module_and_a_loud_one_does(tmp_path):
     assert quiet["code"] == loud["code"] == 0
     assert not set(quiet["loaded"]) & set(tables)
     assert set(tables) <= set(loud["loaded"])
+
+
+def test_the_stand_in_for_pydantics_plugin_loader_hands_any_other_name_to_pydantics_own():
+    code = ("import sys, airship_cli.cli\n"
+            "stand_in = sys.modules['pydantic.plugin._loader']\n"
+            "assert list(stand_in.get_plugins()) == [] and not hasattr(stand_in, '__file__')\n"
+            "group = stand_in.PYDANTIC_ENTRY_POINT_GROUP\n"           # a name only pydantic's module has
+            "real = sys.modules['pydantic.plugin._loader']\n"
+            "assert real is not stand_in and real.__file__.endswith('_loader.py') and group == 'pydantic'\n"
+            "assert list(real.get_plugins()) == []\n")                # plugins stay off
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=120)
