@@ -19,6 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.text import Annotation
 
+from airship_cli.display_names import to_display
 from airship_cli.plotting.box_place import place_box, place_labels
 from airship_cli.plotting.style import display_values
 from airship_cli.plotting.sweep_overlay import sweep_locus
@@ -31,6 +32,7 @@ FLAT_NOTE_GID = "below-resolution-note"
 # resolves (1e-3 deg, 1e-3 deg/s, 1 mm/s, 1 cm). A channel varying less is noise-level.
 RESOLUTION_SI = {"rad": np.radians(1e-3), "rad/s": np.radians(1e-3), "m/s": 1e-3, "m": 1e-2}
 MIN_SPAN_RESOLUTIONS = 10.0   # a below-resolution channel is drawn on ten resolutions
+FLAT = 1e-9   # values varying less than this fraction of their magnitude (at least 1) are rounding noise
 
 
 def _finite(values) -> np.ndarray:
@@ -102,20 +104,53 @@ def shown_resolution(quantity) -> float:
     return float(abs(one - zero))
 
 
+def steady_span(lo: float, hi: float) -> tuple[float, float] | None:
+    """The frame of values from ``lo`` to ``hi`` that vary less than FLAT of their magnitude (at least 1):
+    rounding noise, drawn flat around their middle on ±10 % of it (at least ±1); None when they vary more."""
+    scale = max(abs(lo), abs(hi))
+    if not (np.isfinite(lo) and np.isfinite(hi)) or hi - lo > FLAT * max(1.0, scale):
+        return None
+    mid = 0.0 if scale < FLAT else 0.5 * (lo + hi)
+    half = max(1.0, 0.1 * abs(mid))
+    return mid - half, mid + half
+
+
+def _flat_note(ax, text: str, axis: str) -> None:
+    x, y, ha, va, rotation = (0.5, 0.97, "center", "top", 0) if axis == "y" else (0.99, 0.5, "right", "center", 90)
+    ax.text(x, y, text, transform=ax.transAxes, ha=ha, va=va, rotation=rotation, fontsize=7, color="0.35",
+            gid=FLAT_NOTE_GID)
+
+
+def minimum_span(ax, values, shown_resolution: float, unit_text: str, axis: str = "y") -> bool:
+    """An axis (``axis``: "x" or "y") whose ``values`` vary less than ``shown_resolution`` (display units;
+    0: none known) is drawn on MIN_SPAN_RESOLUTIONS of it around their mean; values varying less than FLAT
+    of their magnitude (rounding noise, e.g. a Hopf line mu = 1 to 1e-11) on :func:`steady_span`. Either
+    is said in the axes; True when the axis was set."""
+    v = _finite(values)
+    if v.size == 0:
+        return False
+    lo, hi = float(v.min()), float(v.max())
+    set_lim = ax.set_ylim if axis == "y" else ax.set_xlim
+    unit = "" if unit_text in ("", "-", "1") else f" {unit_text}"
+    if shown_resolution > 0 and hi - lo < shown_resolution:
+        half = 0.5 * MIN_SPAN_RESOLUTIONS * shown_resolution
+        set_lim(0.5 * (lo + hi) - half, 0.5 * (lo + hi) + half)
+        _flat_note(ax, f"varies {hi - lo:.1g}{unit}: below the resolution {shown_resolution:g}{unit}", axis)
+        return True
+    steady = steady_span(lo, hi)
+    if steady is None:
+        return False
+    set_lim(*steady)
+    _flat_note(ax, f"{'x' if axis == 'x' else 'y'} constant to rounding (varies {hi - lo:.1g}{unit})", axis)
+    return True
+
+
 def resolution_span(ax, shown_resolution: float, unit_text: str) -> bool:
     """A channel whose drawn values vary less than ``shown_resolution`` (display units) is drawn on
-    MIN_SPAN_RESOLUTIONS of it around its mean, with a note in the axes; True when it was."""
+    MIN_SPAN_RESOLUTIONS of it around its mean, with a note in the axes (:func:`minimum_span` of the y of
+    its lines); True when it was."""
     ys = [_finite(line.get_ydata()) for line in _data_lines(ax) if np.size(line.get_ydata()) > 1]
-    y = np.concatenate(ys) if ys else np.empty(0)
-    if y.size == 0 or not shown_resolution > 0 or float(np.ptp(y)) >= shown_resolution:
-        return False
-    mid = 0.5 * (float(y.min()) + float(y.max()))
-    half = 0.5 * MIN_SPAN_RESOLUTIONS * shown_resolution
-    ax.set_ylim(mid - half, mid + half)
-    unit = "" if unit_text in ("", "-") else f" {unit_text}"
-    ax.text(0.5, 0.97, f"varies {float(np.ptp(y)):.1g}{unit}: below the resolution {shown_resolution:g}{unit}",
-            transform=ax.transAxes, ha="center", va="top", fontsize=7, color="0.35", gid=FLAT_NOTE_GID)
-    return True
+    return minimum_span(ax, np.concatenate(ys) if ys else np.empty(0), shown_resolution, unit_text)
 
 
 def curve_groups(curves) -> list[list]:
@@ -138,7 +173,18 @@ def frame_curves(ax, group: Sequence, sweeps: Sequence = ()) -> None:
             locus = sweep_locus(summary, curve)
             if locus is not None:
                 values.append(np.asarray(locus.p1, float))
-    frame_y(ax, display_values(np.concatenate(values), unit))
+    y = display_values(np.concatenate(values), unit)
+    frame_y(ax, y)
+    minimum_span(ax, y, *unit_resolution(unit))
+    x_unit = group[0].parameter_units[1]
+    minimum_span(ax, display_values(np.concatenate([np.asarray(c.parameters, float)[:, 1] for c in group]), x_unit),
+                 *unit_resolution(x_unit), axis="x")
+
+
+def unit_resolution(si_unit: str) -> tuple[float, str]:
+    """(RESOLUTION_SI of an SI unit in its display unit (0: none known), the display unit's text)."""
+    (zero, one), shown = to_display(np.array([0.0, RESOLUTION_SI.get(si_unit, 0.0)]), si_unit)
+    return float(abs(one - zero)), shown
 
 
 def frame_curve_figures(figures: Sequence, curves, sweeps: Sequence = ()) -> None:

@@ -12,7 +12,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from airship_cli.plotting import curves, style
-from airship_cli.plotting.framing import resolution_span, shown_resolution
+from airship_cli.plotting.framing import FLAT, resolution_span, shown_resolution, steady_span
 from airship_cli.plotting.sources import BRANCH, EIGEN, Source, has, quantity
 
 
@@ -51,21 +51,14 @@ def _panel(ax, srcs: Sequence[Source], xname: str | None, yname: str, first_row:
     return kinds
 
 
-FLAT = 1e-9  # a quantity that varies less than this (relative) is drawn as constant
 
 
 def _steady_axis(ax) -> bool:
     """Show a constant quantity (e.g. p = r = 0 to rounding) as a flat line around its value (True)."""
-    lo, hi = ax.dataLim.intervaly
-    if not (np.isfinite(lo) and np.isfinite(hi)):
-        return False
-    scale = max(abs(lo), abs(hi))
-    if hi - lo <= FLAT * max(1.0, scale):
-        mid = 0.0 if scale < FLAT else 0.5 * (lo + hi)
-        half = max(1.0, 0.1 * abs(mid))
-        ax.set_ylim(mid - half, mid + half)
-        return True
-    return False
+    steady = steady_span(*ax.dataLim.intervaly)
+    if steady is not None:
+        ax.set_ylim(*steady)
+    return steady is not None
 
 
 def constant_value(srcs: Sequence[Source], name: str) -> tuple[float, str] | None:

@@ -144,13 +144,23 @@ def _source_branch(ax, branch, curve) -> None:
         return
     x0 = float(display_values(curve.start_parameters[1], curve.parameter_units[1]))
     y = display_values(branch.parameter, curve.parameter_units[0])
+    for i, (a, b) in enumerate(stable_feasible_stretches(branch)):
+        ax.plot([x0] * (b - a), y[a:b], "-", color=STABLE_FEASIBLE_COLOR, lw=4 * LINE_WIDTH, alpha=0.4,
+                solid_capstyle="butt", label=None if i else "stable feasible trims of the branch")
+
+
+BOUNDING_KINDS = ("H", "LP", "SAT")   # where a branch's stability or feasibility changes: located points
+
+
+def stable_feasible_stretches(branch) -> list[tuple[int, int]]:
+    """The runs ``[a, b)`` of the branch's stable feasible points, each with the located H/LP/SAT point
+    next to it (inserted into the branch: at row ``index + 1``) where its flags put that point just outside:
+    a stretch ends at the special point, never at the neighbouring sample past it."""
     ok = np.asarray(branch.stable, dtype=bool) & np.asarray(branch.feasible, dtype=bool)
-    labelled = False
-    for a, b in _split(ok):
-        if ok[a]:
-            ax.plot([x0] * (b - a), y[a:b], "-", color=STABLE_FEASIBLE_COLOR, lw=4 * LINE_WIDTH, alpha=0.4,
-                    label=None if labelled else "stable feasible trims of the branch")
-            labelled = True
+    located = {p.index + 1 for p in branch.special_points if p.kind in BOUNDING_KINDS}
+    bounds = [0, *(np.flatnonzero(np.diff(ok.astype(int))) + 1).tolist(), ok.size]
+    return [(a - 1 if a - 1 in located else a, b + 1 if b in located else b)
+            for a, b in zip(bounds[:-1], bounds[1:], strict=True) if ok[a]]
 
 
 def _probe_lines(ax, probes, curve, p2_symbol: str) -> None:
