@@ -89,6 +89,24 @@ def _altitude_at_resolution(ax3d, profile, srcs: Sequence[Source]) -> None:
     ax3d.set_zlim(*profile.get_ylim())
 
 
+LABEL_GAP_PX = 8.0      # the least room between the 3-D panel's height label and the panels beside it
+
+
+def _height_label_clear(fig, ax3d, beside: Sequence) -> None:
+    """The 3-D panel's height label (mplot3d leaves it out of the box constrained layout places) clear of
+    the panels ``beside`` it (their y labels): the space between the columns widened by the overlap until
+    none is left, measured on the laid-out figure."""
+    engine = fig.get_layout_engine()
+    for _ in range(4):
+        fig.draw_without_rendering()
+        renderer = fig.canvas.get_renderer()
+        right = ax3d.zaxis.label.get_window_extent(renderer).x1
+        overlap = right + LABEL_GAP_PX - min(ax.get_tightbbox(renderer).x0 for ax in beside)
+        if overlap <= 0:
+            return
+        engine.set(wspace=engine.get()["wspace"] + 2.0 * overlap / fig.bbox.width)   # both columns narrow
+
+
 def trajectory_figure(srcs: Sequence[Source], title: str) -> Figure:
     fig = style.new_figure(TRAJECTORY_HEIGHT_IN)
     spec = fig.add_gridspec(2, 2, width_ratios=(1.15, 1.0))
@@ -115,6 +133,7 @@ def trajectory_figure(srcs: Sequence[Source], title: str) -> Figure:
     profile.set_title(f"altitude profile (dotted: phase change{gusts}, ■ end)")
     fig.suptitle(f"{title}: position trajectories")
     curves.legend(fig, srcs, [style.color(i) for i in range(len(srcs))])
+    _height_label_clear(fig, ax3d, (track, profile))
     return fig
 
 

@@ -1,9 +1,11 @@
 """Figure glitches of the sixth new-user trial (issues 14/15): a Hopf line constant to rounding drawn on its
-noise, the branch's stable feasible bar past the located points. Each test inspects the matplotlib artists."""
+noise, the branch's stable feasible bar past the located points, the 3-D panel's height label on the ground
+track's. Each test inspects the matplotlib artists."""
 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from functools import cache
 from pathlib import Path
 from types import SimpleNamespace
@@ -12,9 +14,11 @@ import numpy as np
 import pytest
 
 from airship_cli import api
+from airship_cli.plotting import default_figures
 from airship_cli.plotting.framing import FLAT_NOTE_GID, MIN_SPAN_RESOLUTIONS, RESOLUTION_SI, frame_curve_figures
 from airship_cli.plotting.style import new_figure, plot_context
 from airship_cli.plotting.two_parameter import STABLE_FEASIBLE_COLOR, curve_figures, stable_feasible_stretches
+from tests.plotting import synthetic as syn
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -95,3 +99,22 @@ def test_stable_feasible_bar_of_the_branch_spans_exactly_its_located_end_to_its_
     assert (y.min(), y.max()) == pytest.approx((math.degrees(start), math.degrees(branch.parameter.max())),
                                                rel=1e-12)
     assert bar.get_solid_capstyle() == "butt"
+
+
+def _helix_at(altitude: float):
+    run = syn.helix_run()
+    states = run.states.copy()
+    states[:, -1] -= altitude - 1000.0       # z_E: a descent from ~altitude, tick labels like 19250
+    return syn.simulation([replace(run, states=states)])
+
+
+@pytest.mark.parametrize("altitude", [1000.0, 19250.0])
+def test_trajectory_height_label_of_the_3d_panel_is_clear_of_the_ground_track_y_label(altitude):
+    with plot_context():
+        fig = default_figures(_helix_at(altitude))["trajectory"]
+    fig.draw_without_rendering()
+    renderer = fig.canvas.get_renderer()
+    ax3d, track, profile = fig.axes[:3]
+    label = ax3d.zaxis.label.get_window_extent(renderer)
+    assert label.x1 < track.yaxis.label.get_window_extent(renderer).x0
+    assert label.x1 < min(track.get_tightbbox(renderer).x0, profile.get_tightbbox(renderer).x0)
