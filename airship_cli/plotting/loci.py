@@ -78,17 +78,17 @@ def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figur
     handles = []
     for g, (_, rows) in enumerate(groups):
         members = set(rows.tolist())
-        for k, ((kind, name, rank), points) in enumerate(series):
-            points = sorted((p for p in points if p[0] in members), key=lambda p: x_si[p[0]])
+        for k, ((kind, name, rank), every) in enumerate(series):
+            points = sorted((p for p in every if p[0] in members), key=lambda p: x_si[p[0]])
             if not points:
                 continue
             colour = colours[k] if len(groups) == 1 else style.color(g)   # more keys: a colour per group
             _draw_locus(ax, keys[0], x_si, x_unit, p_unit, points, kind, name, rank, (colour, markers[k]),
                         "-" if rank == 0 or len(groups) == 1 else ":")
             if g == 0 or len(groups) > 1 and not any(h.get_label() == _what(kind, name, rank) for h in handles):
-                handles.append(Line2D([], [], color=colour if len(groups) == 1 else "black",
-                                      marker=markers[k], markeredgecolor="black",
-                                      label=_what(kind, name, rank)))
+                tint = colour if len(groups) == 1 else "black"
+                handles.append(Line2D([], [], color=tint, marker=markers[k], markeredgecolor="black",
+                                      label=_what(kind, name, rank), **_fill(tint, [c for _, _, c in every])))
     if len(groups) > 1:   # the colours name the further keys' values
         handles += [Line2D([], [], color=style.color(g), lw=2.0, label=text) for g, (text, _) in enumerate(groups)]
     critical = [kind for kind, _, _ in _series(summary) if "lyapunov" in kind_row(kind).field_names()]
@@ -105,6 +105,17 @@ def loci_figure(summary: Any, title: str, keys: list[str], x_name: str) -> Figur
     else:
         ax.text(0.5, 0.5, "no special points in any task", transform=ax.transAxes, ha="center", va="center")
     return fig
+
+
+def _fill(colour: str, criticalities: list[str]) -> dict:
+    """A locus's legend marker filled as its points are drawn (the key: open supercritical, filled
+    otherwise): open when every point is supercritical, half open when some are, else filled."""
+    open_ = [c == "supercritical" for c in criticalities]
+    if open_ and all(open_):
+        return {"markerfacecolor": "white"}
+    if any(open_):
+        return {"markerfacecolor": colour, "fillstyle": "left", "markerfacecoloralt": "white"}
+    return {"markerfacecolor": colour}
 
 
 def _look(kind: str, name: str) -> tuple[str, str]:

@@ -12,10 +12,12 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from matplotlib.colors import to_hex
 
 from airship_cli import api
 from airship_cli.plotting import default_figures
 from airship_cli.plotting.framing import FLAT_NOTE_GID, MIN_SPAN_RESOLUTIONS, RESOLUTION_SI, frame_curve_figures
+from airship_cli.plotting.loci import loci_figure
 from airship_cli.plotting.style import new_figure, plot_context
 from airship_cli.plotting.two_parameter import STABLE_FEASIBLE_COLOR, curve_figures, stable_feasible_stretches
 from tests.plotting import synthetic as syn
@@ -118,3 +120,41 @@ def test_trajectory_height_label_of_the_3d_panel_is_clear_of_the_ground_track_y_
     label = ax3d.zaxis.label.get_window_extent(renderer)
     assert label.x1 < track.yaxis.label.get_window_extent(renderer).x0
     assert label.x1 < min(track.get_tightbbox(renderer).x0, profile.get_tightbbox(renderer).x0)
+
+
+def _loci_summary(points):
+    """A one-key batch summary as read back: (task, kind, parameter SI, criticality) per special point."""
+    task, kind, parameter, crit = zip(*points, strict=True)
+    n = max(task) + 1
+    return SimpleNamespace(
+        attrs={"sweep_keys": np.array(["model.parameters.a"])},
+        tasks={"sweep_values": np.linspace(0.02, 0.12, n)[:, None], "status": np.array(["ok"] * n),
+               "parameter_name": np.array(["b"] * n)},
+        units={"tasks/sweep_values": np.array(["1"])},
+        envelope={"max_turn_rate": np.zeros(n), "max_turn_rate_feasible": np.zeros(n)},
+        special_points={"task": np.array(task), "kind": np.array(kind), "name": np.array(kind),
+                        "parameter": np.array(parameter, float), "criticality": np.array(crit),
+                        "parameter_unit": np.array(["1"] * len(task))})
+
+
+def test_special_points_legend_markers_are_open_where_the_locus_points_are_supercritical():
+    """Selkov's sweep: both Hopf loci supercritical, drawn open; the key says open = supercritical, so the
+    legend's markers are open too (a mixed locus half open, a fold, without criticality, filled)."""
+    sup, sub = "supercritical", "subcritical"
+    points = [(t, "H", 0.1 + 0.1 * t, sup) for t in range(3)] + [(t, "H", 0.9 - 0.1 * t, sup) for t in range(3)]
+    mixed = [(t, "H", 1.5 + t, sub if t else sup) for t in range(3)] + [(t, "LP", 3.0 + t, "") for t in range(3)]
+    with plot_context():
+        fig = loci_figure(_loci_summary(points), "sweep", ["model.parameters.a"], "a")
+        fig_mixed = loci_figure(_loci_summary(points + mixed), "sweep", ["model.parameters.a"], "a")
+    handles = {h.get_label(): h for h in fig.legends[0].legend_handles}
+    assert {k for k in handles if "locus" in k} == {"Hopf locus", "Hopf locus (2)"}
+    drawn = {to_hex(ln.get_markerfacecolor()) for ln in fig.axes[0].get_lines() if ln.get_label().startswith("_point")}
+    assert drawn == {"#ffffff"}
+    for label in ("Hopf locus", "Hopf locus (2)"):
+        assert to_hex(handles[label].get_markerfacecolor()) == "#ffffff" and handles[label].get_fillstyle() == "full"
+    handles = {h.get_label(): h for h in fig_mixed.legends[0].legend_handles}
+    third = handles["Hopf locus (3)"]
+    assert third.get_fillstyle() == "left" and to_hex(third.get_markerfacecoloralt()) == "#ffffff"
+    assert to_hex(third.get_markerfacecolor()) == to_hex(third.get_color())
+    fold = next(h for k, h in handles.items() if "fold" in k.lower() or k.startswith("LP"))
+    assert to_hex(fold.get_markerfacecolor()) == to_hex(fold.get_color()) and fold.get_fillstyle() == "full"
