@@ -57,7 +57,7 @@ class AugmentedSystem:
         hit = self._cache.get(k)
         return self.store(k, compute()) if hit is None else hit
 
-    def store(self, key: bytes, value):
+    def store(self, key, value):
         """``value`` memoised on ``key`` (the last few points); returns it."""
         self._cache[key] = value
         if len(self._cache) > _CACHE:

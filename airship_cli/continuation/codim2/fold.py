@@ -28,7 +28,6 @@ class FoldPoint:
     D_v: np.ndarray | None = None
 
 
-_F64 = np.float64
 
 
 class FoldSystem(AugmentedSystem):
@@ -51,13 +50,13 @@ class FoldSystem(AugmentedSystem):
 
     def _at(self, X: np.ndarray) -> FoldPoint:
         """F(X), J(X) (from one call where the problem allows), the bordered solution and the unit
-        null vectors, cached (on X's bytes: those of U and p2 one after the other)."""
-        pt = self._cache.get(X.tobytes())
+        null vectors, cached (on U's bytes and p2)."""
+        pt = self._cache.get((X[:-1].tobytes(), float(X[-1])))
         return self._compute(X.copy()) if pt is None else pt
 
     def _at_U(self, U: np.ndarray, p2: float) -> FoldPoint:
         """:meth:`_at` of X = [U, p2]."""
-        pt = self._cache.get(U.tobytes() + _F64(p2).tobytes())
+        pt = self._cache.get((U.tobytes(), float(p2)))
         if pt is None:
             X = np.empty(U.shape[0] + 1)
             X[:-1], X[-1] = U, p2
@@ -68,7 +67,8 @@ class FoldSystem(AugmentedSystem):
         F, J = self.ev.f_and_jacobian(X)
         sol = fold_solve(J[:, :self.N], self.b, self.c)
         v_norm, w_norm = math.sqrt(sol.v.dot(sol.v)), math.sqrt(sol.w.dot(sol.w))
-        return self.store(X.tobytes(), FoldPoint(X, F, J, sol, sol.v / v_norm, sol.w / w_norm, v_norm))
+        pt = FoldPoint(X, F, J, sol, sol.v / v_norm, sol.w / w_norm, v_norm)
+        return self.store((X[:-1].tobytes(), float(X[-1])), pt)
 
     def residual(self, U: np.ndarray, p2: float) -> np.ndarray:
         pt = self._at_U(U, p2)

@@ -48,7 +48,6 @@ class RestSpectrumEvent(Event):
 
 OFF_CURVE_TOL = 1e-6
 THIRD_STEP = np.finfo(float).eps ** 0.2  # third differences of F (as normal_form's)
-_F64 = np.float64
 
 
 @dataclass
@@ -119,7 +118,7 @@ class HopfSystem(AugmentedSystem):
 
     def at(self, U: np.ndarray, p2: float) -> HopfPoint:
         """The :class:`HopfPoint` of (U, p2), cached."""
-        key = U.tobytes() + _F64(p2).tobytes()
+        key = (U.tobytes(), float(p2))
         pt = self._cache.get(key)
         if pt is None:
             X, kappa = self.X2(U, p2), float(U[-1])
