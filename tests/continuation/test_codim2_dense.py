@@ -219,3 +219,21 @@ def test_fold_bordered_solution_solves_both_bordered_systems():
         assert np.allclose(sol.w, y[:N], rtol=0, atol=1e-12)
     with pytest.raises(np.linalg.LinAlgError):
         fold_solve(np.zeros((2, 2)), np.zeros(2), np.zeros(2))
+
+
+@pytest.mark.skipif(not AOT, reason="no ahead-of-time module for these sources: `make kernels` builds it")
+def test_curves_call_the_compiled_variants_themselves_and_import_no_numba():
+    """The curves call each kernel's compiled variant without the loader's check of the arrays' types
+    (arrays returned by compiled kernels carry a float64 dtype object that is not numpy's own, which the
+    check sends to its slow lookup), and in ahead-of-time mode a Hopf curve imports no numba."""
+    import subprocess
+    import sys
+
+    from airship_cli.continuation.codim2.bordered import _dense
+    assert _dense().hopf_bordered is dense.hopf_bordered.variants["f8"]
+    code = ("import sys, dataclasses; from airship_cli.continuation.codim2 import examples as ex, continue_hopf_curve;"
+            "from airship_cli.continuation import ContinuationSettings as S;"
+            "c = continue_hopf_curve(ex.brusselator_cell(), [1.0, 2.0], 2.0, 1.0, 1.0, S(max_points=5));"
+            "print(len(c) > 3, 'numba' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["True", "False"]
