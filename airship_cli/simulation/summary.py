@@ -14,7 +14,8 @@ from the start (a straight flight's along-track distance, a helix's diameter).
 
 Turn radius: an algebraic (Kåsa) circle fit to the ground track over the *settled* part of the phase
 (after ``settle_s``, by default its second half), reported when the heading turns by at least 90°
-there; it is compared with V/ψ̇ of the phase's trim (or of the schedule's branch at the end value).
+there; it is compared with V cos γ/ψ̇ of the phase's trim, or, on a schedule, with the branch's radius
+averaged over the same settled samples (at each one's density or altitude: like for like).
 """
 
 from __future__ import annotations
@@ -170,12 +171,31 @@ def phase_metrics(t, states, y_start, y_end, t_start, t_end, settle_s, kind: str
                                                                               trim.states, orbit)
             notes.append(departure_note(m["departure_max"], m["departure_end"], state, not judged.all(),
                                         on_cycle=orbit is not None))
-    elif schedule is not None and schedule.turn_radius is not None:
-        end = {"density": m["density_end"], "altitude": m["altitude_end"]}.get(schedule.against)
-        radius = np.abs(np.asarray(schedule.turn_radius, float))
-        if end is not None and np.all(np.isfinite(radius)) and np.max(radius) < MAX_RADIUS:
-            m["radius_trim"] = float(np.interp(end, schedule.axis, radius))
+    elif schedule is not None:
+        m["radius_trim"], note = schedule_radius(schedule, t, states, y_end, settled_mask(t, t_start, t_end, settle_s))
+        notes += [note] if note else []
     return {k: float(v) for k, v in m.items()}, notes
+
+
+def schedule_radius(schedule, t, states, y_end, settled) -> tuple[float, str]:
+    """The schedule's designed radius V cos γ/ψ̇ where the ground track was fitted: the branch's radius at
+    the density (or altitude) of every settled sample, averaged as the circle fit weighs them (like for
+    like: not the radius at the end of the phase), and a note saying what is compared; (NaN, "") for a
+    schedule without a turning branch. Without settled samples: the radius at the phase's end."""
+    if schedule.turn_radius is None or schedule.against not in ("density", "altitude"):
+        return math.nan, ""
+    radius = np.abs(np.asarray(schedule.turn_radius, float))
+    if not (np.all(np.isfinite(radius)) and np.max(radius) < MAX_RADIUS):
+        return math.nan, ""
+    fitted = states[settled] if settled.sum() >= 5 else np.asarray(y_end, float)[None, :]
+    altitude = -fitted[:, 11]
+    at = altitude if schedule.against == "altitude" else np.array([isa_density(h) for h in altitude])
+    designed = np.interp(at, schedule.axis, radius)
+    unit = "kg/m^3" if schedule.against == "density" else "m"
+    where = (f"{schedule.against} {at.min():.4g} .. {at.max():.4g} {unit}, t = {t[settled][0]:.0f} .. "
+             f"{t[settled][-1]:.0f} s" if settled.sum() >= 5 else f"the end, {schedule.against} {at[0]:.4g} {unit}")
+    return float(np.mean(designed)), (f"R trim: the schedule's designed radius over the fitted part ({where}), "
+                                      f"{designed.min():.1f} .. {designed.max():.1f} m, mean {np.mean(designed):.1f} m")
 
 
 def schedule_notes(schedule, flown: np.ndarray) -> list[str]:
