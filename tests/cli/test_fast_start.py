@@ -140,9 +140,10 @@ SCIPY_PACKAGES = ("scipy.integrate", "scipy.optimize", "scipy.sparse", "scipy.sp
 def test_continue_imports_no_scipy_package_dask_or_plotting(tmp_path):
     """A branch needs LAPACK (kernels/lapack.py: one compiled module) and none of scipy's packages."""
     probe = _loaded_after("continue", str(scenarios_dir() / "level_turn.yaml"), "-o", str(tmp_path / "out.h5"), "-q",
-                          also=SCIPY_PACKAGES)
+                          also=SCIPY_PACKAGES + ("socket",))
     assert probe["code"] == 0
     assert not set(probe["loaded"]) & set(SCIPY_PACKAGES + ("dask", "distributed", "matplotlib"))
+    assert "socket" not in probe["loaded"]          # the temporary file's host name comes from uname
     assert "h5py" in probe["loaded"]
 
 
