@@ -110,9 +110,11 @@ def _ahead_of_time(module: types.ModuleType, entry: str, fn: Callable) -> Callab
     """The variants of ``entry`` in ``module`` as one callable: the variant whose array dtypes and
     dimensions the call's arrays have (the compiled code trusts them), else the JIT twin.
 
-    The check is generated code (``a.__class__ is ndarray and a.dtype is <dtype> and a.ndim == k`` per
-    array argument, about 0.1 µs each: a closure looping over a table cost ~5 µs per call); arrays of an
-    equal but not identical dtype, or subclasses, take the slower table lookup before the JIT twin."""
+    The check is generated code (``a.__class__ is ndarray and a.dtype == <dtype> and a.ndim == k`` per
+    array argument, about 0.1 µs each: a closure looping over a table cost ~5 µs per call). The dtype is
+    compared by ``==``, not ``is``: arrays a compiled kernel returns carry a float64 dtype object that is
+    equal to numpy's but not numpy's own, and so does any array computed from them. Subclasses take the
+    slower table lookup before the JIT twin."""
     variants = EXPORTS[entry]
     compiled = [getattr(module, symbol(entry, v)) for v in variants]
     table = {v.dispatch_key: f for v, f in zip(variants, compiled, strict=True)}
@@ -137,7 +139,7 @@ def _ahead_of_time(module: types.ModuleType, entry: str, fn: Callable) -> Callab
         for i, (char, ndim) in zip(variant.arrays, variant.dispatch_key, strict=True):
             scope[f"d{k}_{i}"] = np.dtype(char)
             a = names[i]
-            tests.append(f"{a}.__class__ is ndarray and {a}.dtype is d{k}_{i} and {a}.ndim == {ndim}")
+            tests.append(f"{a}.__class__ is ndarray and {a}.dtype == d{k}_{i} and {a}.ndim == {ndim}")
         lines.append(f"    if {' and '.join(tests) or 'True'}:")
         lines.append(f"        return f{k}({', '.join(names)})")
     lines.append(f"    return slow({', '.join(names)})")

@@ -115,3 +115,36 @@ def test_a_bad_kernel_mode_is_invalid_input_exit_2_naming_the_variable():
     assert out.returncode == 2
     assert "AIRSHIP_KERNELS" in out.stderr and "expected one of auto, jit, aot" in out.stderr
     assert "Traceback" not in out.stderr and "internal error" not in out.stderr
+
+
+def test_arrays_computed_from_a_compiled_kernels_output_take_the_compiled_variant_directly():
+    """Regression (engineer H, issue 15): a compiled kernel's outputs carry a float64 dtype object equal to
+    numpy's but not numpy's own, and so does any array computed from them; the generated check compared
+    dtypes by identity, so such arrays went through the slow table lookup (~5 µs a call)."""
+    import numpy as np
+
+    from airship_cli import api
+    from airship_cli.maneuver.problem import build_problem, trim_spec
+    from airship_cli.maneuver.run import start_point
+    from airship_cli.model import trim_equations as te
+    from airship_cli.resources import scenarios_dir
+
+    if loader.selection().module is None:
+        pytest.skip("the kernels are just in time here: numba's dispatcher checks types itself")
+    mp = build_problem(api.load_scenario(scenarios_dir() / "level_turn.yaml"))
+    spec = trim_spec(mp.layout, None)
+    u0, lam0 = start_point(mp)
+    args = (spec.pv, spec.base, spec.slots, spec.rows)
+    F = te.trim_point(*args, u0, float(lam0), 0.0)
+    derived = F + 0.0   # an array computed from the output: its dtype object is the output's
+    derived[:] = u0
+    assert derived.dtype == np.dtype(float)
+    scope = te.trim_point.__globals__
+    slow, calls = scope["slow"], []
+    scope["slow"] = lambda *a: calls.append(a) or slow(*a)
+    try:
+        again = te.trim_point(*args, derived, float(lam0), 0.0)
+    finally:
+        scope["slow"] = slow
+    assert calls == []
+    np.testing.assert_array_equal(again, F)
