@@ -34,7 +34,7 @@ def coefficient_texts(coefficients: dict[str, float]) -> list[str]:
             for k, v in coefficients.items() if not k.endswith("_error")]
 
 
-_SOURCE = re.compile(r"^(?P<what>.+) at (?P<name>\S+) = (?P<value>\S+)(?: (?P<unit>\S+))?$")
+_SOURCE = re.compile(r"^(?P<what>.+?) at (?P<name>\S+) = (?P<value>\S+)(?: (?P<unit>[^\s(]\S*))?(?P<note> \(.*\))?$")
 
 
 def shown_name(name: str) -> str:
@@ -44,7 +44,8 @@ def shown_name(name: str) -> str:
 
 def source_text(curve) -> str:
     """The point a curve starts from, its parameter in display units (the file keeps SI:
-    ``H at elevator = 0.0884712 rad`` reads ``H at elevator = 5.06903 deg``)."""
+    ``H at elevator = 0.0884712 rad`` reads ``H at elevator = 5.06903 deg``; a note in parentheses after it,
+    such as where a probe branch discovered the point, is kept)."""
     match = _SOURCE.match(curve.source)
     if match is None:
         return curve.source
@@ -54,7 +55,7 @@ def source_text(curve) -> str:
         return curve.source
     shown, label = to_display(value, match["unit"] or "1")
     unit = "" if label in ("-", "1", "") else f" {label}"
-    return f"{match['what']} at {match['name']} = {fmt(float(shown))}{unit}"
+    return f"{match['what']} at {match['name']} = {fmt(float(shown))}{unit}{match['note'] or ''}"
 
 
 def _at(curve, values) -> str:

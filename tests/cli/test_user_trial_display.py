@@ -54,6 +54,15 @@ def test_curve_summary_prints_the_source_points_parameter_in_degrees():
     assert source_text(_curve("H at mu = 2.5")) == "H at mu = 2.5"    # a generic model's parameter: no unit
 
 
+def test_a_discovered_curves_source_prints_its_parameter_in_degrees_and_keeps_where_it_was_found():
+    # regression (lead's trial, session 6): a curve discovered on a probe branch printed "elevator = 0.1246 rad"
+    note = " (discovered on the probe branch at gamma = -10.2534 deg)"
+    text = source_text(_curve("SAT V_max at elevator = 0.1246456234 rad" + note))
+    assert text == f"SAT V_max at elevator = {math.degrees(0.1246456234):.6g} deg" + note
+    assert source_text(_curve("H at mu = 2.5 (discovered on the probe branch at a = 1)")) == \
+        "H at mu = 2.5 (discovered on the probe branch at a = 1)"
+
+
 def test_a_curve_stopped_by_events_names_them_in_its_summary():
     # regression (user trial): SAT curves said "stop: event, event" while H curves named parameter_min/max
     both = replace(_curve("H at elevator = 0.0884 rad"), stop_reason="event, event",
