@@ -100,7 +100,8 @@ def plot_command(
     x: Annotated[str | None, typer.Option(
         "--x", help="Quantity on the x axis (default: the parameter, or time).")] = None,
     y: Annotated[list[str] | None, typer.Option(
-        "--y", help="Quantity to plot against x; repeat or comma-separate.")] = None,
+        "--y", help="Quantity to plot against x; repeat or comma-separate (cycles: period, "
+                   "amplitude_<state>).")] = None,
     figure: Annotated[str | None, typer.Option(
         "--figure", help="Write only this figure of the default set.")] = None,
     branch: Annotated[list[str] | None, typer.Option(

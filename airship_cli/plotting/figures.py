@@ -13,7 +13,7 @@ from airship_cli.plotting.cycles import cycle_figures
 from airship_cli.plotting.envelope import is_batch_summary, summary_figure
 from airship_cli.plotting.framing import apply_limits, frame_curve_figures
 from airship_cli.plotting.panels import panel_figure
-from airship_cli.plotting.sources import BRANCH, RUN, Source, has, quantity, sources
+from airship_cli.plotting.sources import BRANCH, RUN, Source, cycle_sources, has, quantity, sources
 from airship_cli.plotting.style import plot_context, symbol
 from airship_cli.plotting.trajectory import simulation_figures
 from airship_cli.plotting.two_parameter import curve_figures
@@ -96,6 +96,46 @@ def _default_figures(results: Any, labels: Sequence[str] | None,
         return figures
 
 
+def _sources_of(results: list[Any], labels: Sequence[str] | None, select: Sequence[str] | None,
+                y_list: Sequence[str]) -> list[Source]:
+    """The branches and runs to draw ``y_list`` from, and the branches of cycles when one of the names is a
+    cycle's (``period``, ``amplitude_alpha``): those names are drawn from the cycles (and any branch that
+    has them), every other name from every branch and run (InputError naming a source without it)."""
+    cycles = cycle_sources(results, labels, select)
+    of_cycles = {name for name in y_list if any(has(c, name) for c in cycles)}
+    srcs = sources(results, labels, select) if _selects_members(results, select) else []
+    for s in srcs:
+        for name in y_list:
+            if name not in of_cycles:
+                _known(s, name, cycles)
+    for c in cycles[:1] if not srcs else ():   # only cycles asked for (--branch): every name must be theirs
+        for name in y_list:
+            quantity(c, name, "--y")
+    srcs = [s for s in srcs if any(has(s, name) for name in y_list)] + [c for c in cycles if of_cycles]
+    if not srcs:
+        raise InputError("the files hold no branch or run to plot")
+    return srcs
+
+
+def _known(source: Source, name: str, cycles: Sequence[Source]) -> None:
+    """InputError for a name ``source`` does not store, also listing what the branches of cycles store."""
+    try:
+        quantity(source, name, "--y")
+    except InputError as error:
+        if not cycles:
+            raise
+        names = ", ".join(dict.fromkeys(n for c in cycles for n in c.data.quantity_names()))
+        raise InputError(f"{error.message}; the branches of cycles ({', '.join(c.label for c in cycles)}): "
+                         f"{names}", key="--y") from None
+
+
+def _selects_members(results: list[Any], select: Sequence[str] | None) -> bool:
+    """Whether the branches and runs are drawn: no ``--branch``, or one naming a branch or run (not only
+    branches of cycles)."""
+    return not select or any(name in select for r in results
+                             for name in (getattr(r, "branches", None) or getattr(r, "runs", None) or {}))
+
+
 def quantity_figure(results: Any, x: str | None, y_list: Sequence[str], labels: Sequence[str] | None = None,
                     select: Sequence[str] | None = None, xlim: Limits = None, ylim: Limits = None) -> Figure:
     """One panel per name of ``y_list`` against ``x``, every branch/run of every result overlaid.
@@ -115,17 +155,13 @@ def _quantity_figure(results: Any, x: str | None, y_list: Sequence[str], labels:
     if not y_list:
         raise InputError("name at least one quantity to plot", key="--y")
     with plot_context():
-        srcs = sources(results, labels, select)
-        if not srcs:
-            raise InputError("the files hold no branch or run to plot")
+        srcs = _sources_of(results, labels, select, y_list)
         defaults = {s.default_x for s in srcs}
         if x is None and len(defaults) > 1:
             raise InputError(f"the files have different default x quantities ({', '.join(sorted(defaults))});"
                              " choose one with --x", key="--x")
         for s in srcs:
             quantity(s, x or s.default_x, "--x")
-            for name in y_list:
-                quantity(s, name, "--y")
         xname = x or srcs[0].default_x
         airship = all(s.symbols for s in srcs)
         ys = ", ".join(symbol(quantity(srcs[0], n).name, airship) if has(srcs[0], n) else n for n in y_list)

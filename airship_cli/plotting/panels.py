@@ -13,7 +13,7 @@ from matplotlib.figure import Figure
 
 from airship_cli.plotting import curves, style
 from airship_cli.plotting.framing import FLAT, resolution_span, shown_resolution, steady_span
-from airship_cli.plotting.sources import BRANCH, EIGEN, Source, has, quantity
+from airship_cli.plotting.sources import BRANCH, CYCLES, EIGEN, Source, has, quantity
 
 
 def _panel(ax, srcs: Sequence[Source], xname: str | None, yname: str, first_row: bool) -> set[str]:
@@ -32,7 +32,7 @@ def _panel(ax, srcs: Sequence[Source], xname: str | None, yname: str, first_row:
         xlabel, ylabel = xlabel or x.label, ylabel or y.label
         if src.kind == BRANCH and (x.name in EIGEN or y.name in EIGEN):
             kinds |= curves.draw_eigenvalues(ax, src, x, y, style.color(i))
-        elif src.kind == BRANCH:
+        elif src.kind in (BRANCH, CYCLES):   # a branch of cycles: styled as a branch, its LPC/PD/NS marked
             kinds |= curves.draw_branch(ax, src, x, y, style.color(i), style.marker(i))
             kinds |= curves.draw_points(ax, src, x, y, labelled)
         else:

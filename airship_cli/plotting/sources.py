@@ -20,6 +20,7 @@ from airship_cli.units import DIMENSIONS, UNITS, dimension_of
 
 BRANCH = "branch"
 RUN = "run"
+CYCLES = "cycles"     # a branch of limit cycles (:class:`.cycle_source.CycleColumns`): drawn as a branch
 # along a branch, from the eigenvalues of the state Jacobian: one column per eigenvalue (a root locus)
 EIGEN = {"eig_real": "1/s", "eig_frequency": "1/s", "eig_damping": "1"}   # Re λ and Im λ in one unit
 
@@ -28,15 +29,15 @@ EIGEN = {"eig_real": "1/s", "eig_frequency": "1/s", "eig_damping": "1"}   # Re �
 class Source:
     """One branch (continuation) or one run (simulation) and its legend label."""
 
-    kind: str          # BRANCH or RUN
+    kind: str          # BRANCH, RUN or CYCLES
     label: str
-    data: Any          # TrimBranch or SimulationRun
+    data: Any          # TrimBranch, SimulationRun or CycleColumns
     file_label: str
     gusts: tuple[tuple[float, float], ...] = ()   # (start, end) s of the flight's gust windows
 
     @property
     def default_x(self) -> str:
-        return self.data.parameter_name if self.kind == BRANCH else "time"
+        return "time" if self.kind == RUN else self.data.parameter_name
 
     @property
     def symbols(self) -> bool:
@@ -98,11 +99,28 @@ def sources(results: Sequence[Any], labels: Sequence[str] | None = None,
             kind = result_kind(result)
             found.append(Source(kind, label, member, file_label, gust_windows(result) if kind == RUN else ()))
     if select:
-        known = sorted({name for r in results for name in _members(r)})
+        known = sorted({name for r in results for name in [*_members(r), *(getattr(r, "cycles", None) or {})]})
         missing = [s for s in select if s not in known]
         if missing:
             raise InputError(f"unknown branch/run {', '.join(missing)}; the files hold: {', '.join(known)}",
                              key="--branch")
+    return found
+
+
+def cycle_sources(results: Sequence[Any], labels: Sequence[str] | None = None,
+                  select: Sequence[str] | None = None) -> list[Source]:
+    """Every branch of limit cycles of ``results`` (only those named in ``select``, if given), labelled
+    as :func:`sources` labels branches."""
+    from airship_cli.plotting.cycle_source import CycleColumns
+
+    labels = list(labels) if labels is not None else [r.scenario_name or f"result {i + 1}"
+                                                     for i, r in enumerate(results)]
+    found = []
+    for result, file_label in zip(results, labels, strict=True):
+        for name, record in (getattr(result, "cycles", None) or {}).items():
+            if not select or name in select:
+                label = name if len(results) == 1 else f"{file_label}:{name}"
+                found.append(Source(CYCLES, label, CycleColumns(record), file_label))
     return found
 
 
@@ -173,7 +191,7 @@ def quantity(source: Source, name: str, option: str = "--y") -> Quantity:
         hint = " (also with a unit suffix, e.g. turn_rate_degps, alpha_rad)" if source.symbols else ""
         raise InputError(f"unknown quantity '{name}' in {source.label}; valid names: {', '.join(names)}{hint}",
                          key=option) from None
-    if source.kind == BRANCH and name == "parameter":
+    if source.kind != RUN and name == "parameter":
         resolved = source.data.parameter_name
     if source.kind == RUN and resolved == "psi":
         values = wrapped_heading(values)
