@@ -18,11 +18,17 @@ needs_compiled = pytest.mark.skipif(not lsoda.COMPILED, reason="this scipy's LSO
                                                                "simulation/lsoda.py drives: scipy's own is used")
 
 
-def test_the_installed_scipy_is_the_one_the_compiled_lsoda_mirrors():
-    """A new scipy: compare simulation/lsoda.py with its scipy.integrate (_ivp/lsoda.py, _ivp/base.py,
-    _ode.py: class lsoda) and scipy.optimize.brentq, then add it to VERIFIED_SCIPY (these tests then run)."""
-    assert lsoda.VERIFIED, f"scipy {lsoda.SCIPY}: flights use scipy's own LSODA (0.25-0.35 s more per start)"
-    assert lsoda.COMPILED and lsoda.LSODA is lsoda._CompiledLSODA
+def test_the_installed_scipy_is_the_one_the_compiled_lsoda_mirrors_else_flights_use_scipys_own():
+    """On the verified scipy, flights use the compiled mirror. A new scipy is no failure (a user's install
+    may pull one): flights then use scipy's own LSODA and brentq, and this test warns, so that somebody
+    compares simulation/lsoda.py with its scipy.integrate (_ivp/lsoda.py, _ivp/base.py, _ode.py: class lsoda)
+    and scipy.optimize.brentq, then adds it to VERIFIED_SCIPY (the side-by-side tests then run)."""
+    if lsoda.VERIFIED and lsoda.COMPILED:
+        assert lsoda.LSODA is lsoda._CompiledLSODA
+        return
+    assert lsoda.LSODA is ScipyLSODA and lsoda.brentq is not lsoda._compiled_brentq
+    warnings.warn(f"scipy {lsoda.SCIPY} is not in simulation/lsoda.VERIFIED_SCIPY: flights use scipy's own "
+                  "LSODA (0.25-0.35 s more per start)", stacklevel=1)
 
 
 def _robertson(t, y):
