@@ -25,7 +25,7 @@ from airship_cli.cli.common import (
 
 def _print_result(console, result, verbose: bool, limits=()) -> None:
     """Each branch's summary and tables, then its cycles and curves (numpy: loaded here, not for --help)."""
-    from airship_cli.cli.curves_display import curve_summary_line
+    from airship_cli.cli.curves_display import curve_summary_line, probe_summary_line
     from airship_cli.cli.cycles_display import cycles_summary_line
     from airship_cli.cli.display import (
         branch_statistics_line,
@@ -47,6 +47,8 @@ def _print_result(console, result, verbose: bool, limits=()) -> None:
         console.print(cycles_summary_line(record))
     for curve in result.curves.values():
         console.print(curve_summary_line(curve))
+    for probe in getattr(result, "probes", {}).values():
+        console.print(probe_summary_line(probe, limits))
 
 
 @app.command("continue")

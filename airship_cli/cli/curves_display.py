@@ -117,3 +117,21 @@ def _turns(curve) -> list[str]:
 def _span(lo: float, hi: float) -> str:
     """``0.5 to 0.8``, or ``held at 0.8`` where both ends read the same (a constrained turn rate)."""
     return f"held at {fmt(lo)}" if fmt(lo) == fmt(hi) else f"{fmt(lo)} to {fmt(hi)}"
+
+
+def probe_summary_line(probe, limits=()) -> str:
+    """``probe at beta = -15.022 deg: 142 points, elevator from … deg; 49 stable, 123 feasible; located: H
+    at 11.3695 deg, SAT rudder_min at 21.165 deg; stop: …`` (a probe branch of an envelope, display units)."""
+    from airship_cli.cli.display import branch_summary_line
+
+    value, unit = to_display(float(probe.second_value), probe.second_unit or "1")
+    unit = "" if unit in ("-", "1", "") else f" {unit}"
+    body = branch_summary_line(probe, limits).split(": ", 1)[1]
+    points = []
+    for sp in probe.special_points:
+        at, at_unit = to_display(float(sp.parameter), probe.parameter_unit)
+        label = sp.kind if sp.name in ("", sp.kind) else f"{sp.kind} {sp.name}"
+        points.append(f"{label} at {fmt(float(at))}" + ("" if at_unit in ("-", "1", "") else f" {at_unit}"))
+    where = f"; located: {', '.join(points)}" if points else "; no special points"
+    head, _, stop = body.rpartition("; stop: ")
+    return f"probe at {shown_name(probe.second_name)} = {fmt(float(value))}{unit}: {head}{where}; stop: {stop}"

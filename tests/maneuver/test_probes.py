@@ -167,3 +167,17 @@ def test_a_hopf_point_of_a_probe_that_no_hopf_curve_passes_near_is_a_warning():
     assert _unfollowed(plane, probe(on)) == []
     (warning,) = _unfollowed(plane, probe(off))
     assert "no H curve in the plane passes near" in warning and "density_kgpm3=0.15" in warning
+
+
+def test_continue_prints_one_line_per_probe_with_its_value_and_located_points_in_display_units():
+    # regression (lead's trial, session 6): `airship continue` printed the discovered curves but nothing of the
+    # probes that found them
+    from airship_cli.cli.curves_display import probe_summary_line
+
+    result = descend_turn()
+    probe = min(result.probes.values(), key=lambda p: abs(p.second_value - 0.15))
+    line = probe_summary_line(probe)
+    assert line.startswith(f"probe at density = {probe.second_value:.6g} kg/m^3: {len(probe)} points, elevator from ")
+    rudder = next(sp for sp in probe.special_points if sp.name == "rudder_min")
+    assert f"SAT rudder_min at {math.degrees(rudder.parameter):.6g} deg" in line
+    assert "; stop: " in line and "rad" not in line
