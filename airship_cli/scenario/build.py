@@ -430,6 +430,7 @@ def _airship_start(spec: ScenarioSpec, names: AirshipNames, free: tuple[str, ...
         if quantity.name not in free:
             raise check.fail(path, f"'{quantity.name}' is not freed; a start guess is for freed controls "
                              f"({', '.join(free) or 'none'})")
+        check_control_domain(path, key, quantity.name, (value,), quantity.unit.to_si, quantity.unit.label, check)
         controls[quantity.name] = value * quantity.unit.to_si
     return states, controls
 

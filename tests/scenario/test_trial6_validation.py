@@ -129,3 +129,19 @@ def test_a_generic_curve_range_leaving_out_the_files_parameter_value_is_refused(
 
 def test_a_generic_curve_range_containing_the_parameter_value_is_valid():
     assert load(BRUSSELATOR).curves[0].range == (0.3, 3.0)
+
+
+@pytest.mark.parametrize("value, ok", [("rudder_rad: 20.0", False), ("rudder_deg: -95.0", False),
+                                       ("rudder_deg: -20.0", True), ("throttle: 5.0", True)])
+def test_a_start_guess_of_a_freed_control_beyond_its_domain_is_refused_in_the_keys_unit(value, ok):
+    # regression (engineer M's list, session 6): start.controls guesses were not checked against the domains
+    text = LEVEL + f"start:\n  controls: {{{value}}}\n"
+    if ok:
+        assert load(text).system is not None
+        return
+    err = error_of(text)
+    key = value.split(":")[0]
+    assert err.key == f"start.controls.{key}" and err.line == 13, err
+    unit = "rad" if key.endswith("_rad") else "deg"
+    limit = math.pi / 2 if unit == "rad" else 90.0
+    assert f"expected {-limit:g} to {limit:g} {unit}" in err.message, err
