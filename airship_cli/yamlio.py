@@ -332,6 +332,11 @@ def input_error_from_validation(exc: Any, doc: YamlDocument,
             message += f"; expected one of: {', '.join(allowed)}"
     elif kind == "missing":
         message = "required key is missing"
+    elif kind in ("model_type", "model_attributes_type", "dict_type"):
+        # pydantic names its class ("a valid dictionary or instance of ContinuationSpec"): say what the file needs
+        message = "expected a mapping of keys (key: value lines, or {key: value, ...})"
+        if "input" in first:
+            message += f" (got {_short(first['input'])})"
     elif "input" in first and kind not in ("value_error", "assertion_error"):
         message += f" (got {_short(first['input'])})"
     message = message.removeprefix("Value error, ")

@@ -145,3 +145,13 @@ def test_a_start_guess_of_a_freed_control_beyond_its_domain_is_refused_in_the_ke
     unit = "rad" if key.endswith("_rad") else "deg"
     limit = math.pi / 2 if unit == "rad" else 90.0
     assert f"expected {-limit:g} to {limit:g} {unit}" in err.message, err
+
+
+@pytest.mark.parametrize("key, line", [("continuation", 6), ("envelope", 12)])
+def test_a_scalar_where_a_mapping_belongs_says_a_mapping_is_expected_not_a_class_name(key, line):
+    # regression (lead's trial, session 6): "Input should be a valid dictionary or instance of EnvelopeSpec"
+    text = LEVEL + "envelope: 3\n" if key == "envelope" else LEVEL.replace(
+        "continuation:\n  parameter: elevator_deg\n  start: 1.3\n  range: [-2.0, 25.0]\n", "continuation: 5\n")
+    err = error_of(text)
+    assert err.key == key and err.line == line, err
+    assert err.message.startswith("expected a mapping of keys") and "Spec" not in err.message, err
