@@ -47,6 +47,21 @@ def test_a_from_flight_file_that_is_a_continuation_result_is_refused_at_validati
     assert err.key == "cycles[0].from_flight" and err.line == 13 and "not an HDF5 file" in err.message, err
 
 
+@pytest.mark.parametrize("entry, key, words", [
+    ("{from_flight: flight.h5, run: other}", "cycles[0].run", "no run 'other' in"),
+    ("{from_flight: flight.h5, phase: climb}", "cycles[0].phase", "no phase 'climb' in run 'straight_level_flight'"),
+])
+def test_a_from_flight_run_or_phase_not_in_the_file_is_refused_at_validation_with_the_line(tmp_path, entry, key,
+                                                                                            words):
+    # regression (engineer M's list, session 6): they were checked only when the cycles were computed, with no line
+    shutil.copy(scenarios_dir() / "cycles" / "straight_level_flight.h5", tmp_path / "flight.h5")
+    err = error_of(LEVEL + f"cycles:\n  - {entry}\n", tmp_path)
+    assert err.key == key and err.line == 13 and words in err.message, err
+    assert "(phases: settle)" in err.message or "(runs: straight_level_flight)" in err.message, err
+    ok = load(LEVEL + "cycles:\n  - {from_flight: flight.h5, run: straight_level_flight, phase: settle}\n", tmp_path)
+    assert ok.cycles[0].phase == "settle"
+
+
 def test_validate_of_a_missing_from_flight_file_exits_2_with_the_line(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text(LEVEL + "cycles:\n  - {from_flight: nope.h5, name: ff}\n")
