@@ -366,6 +366,28 @@ def critical_pair(A, VW, X, scale, step, qp, points, dirs, eps):
     return True
 
 
+@jitable
+def _second_order_solves(A, omega, h11, h20):
+    """The second-order terms of the Hopf normal form in place: A h11 = h11 (the right-hand side B(q, q̄))
+    and (2iω I − A) h20 = h20 (B(q, q)); False where either matrix is singular."""
+    n = A.shape[0]
+    M = np.empty((n, n))
+    M[:, :] = A
+    piv = np.empty(n, dtype=np.int64)
+    if not _lu(M, piv):
+        return False
+    _lu_solve(M, piv, h11)
+    S = np.empty((n, n), dtype=np.complex128)
+    for i in range(n):
+        for a in range(n):
+            S[i, a] = -A[i, a]
+        S[i, i] += 2j * omega
+    if not _lu(S, piv):
+        return False
+    _lu_solve(S, piv, h20)
+    return True
+
+
 @kernel
 def first_lyapunov_plane(A, omega, qp, VW, j, DE, P, eps):
     """Kuznetsov's l1 from the derivatives ``DE`` of the state block along v_j and A v_j
@@ -420,20 +442,8 @@ def first_lyapunov_plane(A, omega, qp, VW, j, DE, P, eps):
             t += Bq[i, a] * q[a].conjugate()
         b_qq[i] = s
         h11[i] = t.real
-    M = np.empty((n, n))
-    M[:, :] = A
-    piv = np.empty(n, dtype=np.int64)
-    if not _lu(M, piv):
+    if not _second_order_solves(A, omega, h11, b_qq):   # b_qq becomes h20
         return math.nan
-    _lu_solve(M, piv, h11)
-    S = np.empty((n, n), dtype=np.complex128)
-    for i in range(n):
-        for a in range(n):
-            S[i, a] = -A[i, a]
-        S[i, i] += 2j * omega
-    if not _lu(S, piv):
-        return math.nan
-    _lu_solve(S, piv, b_qq)                       # h20
     value = 0j
     for a in range(n):
         pB = 0j                                   # p̄ᵀB(q, ·) and conj(pᵀB(q, ·)) at column a
@@ -591,20 +601,8 @@ def lyapunov_points_second(X, qp, scale, d2, d3, A, omega, vals, work, points):
         b_qqbar[i] = b2[i, 0] + b2[i, 1]
         b_qq[i] = complex(b2[i, 0] - b2[i, 1], 2.0 * b_ab)
         work[0, i] = complex(c3[i, 0] + c_abb, c_aab + c3[i, 1])
-    M = np.empty((n, n))
-    M[:, :] = A
-    piv = np.empty(n, dtype=np.int64)
-    if not _lu(M, piv):
+    if not _second_order_solves(A, omega, b_qqbar, b_qq):
         return False
-    _lu_solve(M, piv, b_qqbar)
-    S2 = np.empty((n, n), dtype=np.complex128)
-    for i in range(n):
-        for a in range(n):
-            S2[i, a] = -A[i, a]
-        S2[i, i] += 2j * omega
-    if not _lu(S2, piv):
-        return False
-    _lu_solve(S2, piv, b_qq)
     for i in range(n):
         work[1, i] = b_qqbar[i]
         work[2, i] = b_qq[i]
