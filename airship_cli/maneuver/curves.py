@@ -434,11 +434,22 @@ def with_curves(mp: ManeuverProblem, result: ContinuationResult) -> tuple[dict[s
                 st = _request_settings(scenario, request, direction)
                 pieces.append(follow_curve(scenario, point, request.parameter, request.range, name=request.name,
                                            settings=st))
+                if stopped_early(pieces[-1]):
+                    break      # Ctrl-C or the wall-clock budget: keep what was computed, start nothing new
         except (ValueError, ConvergenceError) as exc:
             warnings.append(f"curve '{request.name}' from {request.source}: {exc}")
             continue
         curves[request.name] = pieces[0] if len(pieces) == 1 else joined(pieces[1], pieces[0])
+        if stopped_early(pieces[-1]):
+            break
     return curves, warnings
+
+
+def stopped_early(curve) -> str:
+    """``"interrupted"`` (Ctrl-C) or ``"max_wall"`` (the wall-clock budget) where a curve (or either of its
+    halves) stopped so, else ``""``: the run is then incomplete and starts nothing new."""
+    reasons = {r.strip() for r in str(getattr(curve, "stop_reason", "")).split(",")}
+    return next((r for r in ("interrupted", "max_wall") if r in reasons), "")
 
 
 def _request_settings(scenario: Scenario, request, direction: int) -> ContinuationSettings:

@@ -22,7 +22,7 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 
 from airship_cli.errors import AirshipError, ConvergenceError
-from airship_cli.maneuver.curves import SecondParameter, follow_curve, joined, second_parameter
+from airship_cli.maneuver.curves import SecondParameter, follow_curve, joined, second_parameter, stopped_early
 from airship_cli.maneuver.problem import ManeuverProblem
 from airship_cli.maneuver.result import ContinuationResult, TrimBranch
 from airship_cli.model.atmosphere import density_from_altitude
@@ -163,7 +163,12 @@ def with_probes(mp: ManeuverProblem, result: ContinuationResult,
             if ran.incomplete_reason:   # Ctrl-C or a wall-clock budget: keep what was computed, start nothing new
                 return replace(result, probes=probes, curves=curves, warnings=(*result.warnings, *warnings),
                                complete=False, incomplete_reason=ran.incomplete_reason)
-            plane = replace(plane, curves=plane.curves + _discovered(scenario, plane, probe, curves, warnings))
+            found = _discovered(scenario, plane, probe, curves, warnings)
+            stopped = next((why for why in map(stopped_early, found) if why), "")
+            if stopped:   # a discovered curve interrupted: the same
+                return replace(result, probes=probes, curves=curves, warnings=(*result.warnings, *warnings),
+                               complete=False, incomplete_reason=stopped)
+            plane = replace(plane, curves=plane.curves + found)
             warnings += _unfollowed(plane, probe)
     return replace(result, probes=probes, curves=curves, warnings=(*result.warnings, *warnings))
 
@@ -181,19 +186,24 @@ def _discovered(scenario: Scenario, plane: Plane, probe: ProbeBranch, curves: di
                  f"{plane.text(probe.second_value)}")
         bounds = (plane.low / plane.second.to_si, plane.high / plane.second.to_si)
         try:
-            halves = [follow_curve(scenario, point, plane.key, bounds, direction=d, name=name) for d in (-1, 1)]
+            halves = [follow_curve(scenario, point, plane.key, bounds, direction=-1, name=name)]
+            if not stopped_early(halves[0]):
+                halves.append(follow_curve(scenario, point, plane.key, bounds, direction=1, name=name))
         except _FAILURES as exc:
             warnings.append(f"probe branch {probe.name}: the limit {point.name} is reached at ({where}), which no "
                             f"curve follows; following it in {plane.key} failed: {exc}")
             continue
-        curve = joined(*halves)
+        curve = joined(*halves) if len(halves) == 2 else halves[0]
         found_at = plane.text(probe.second_value)
         curve = replace(curve, source=f"{curve.source} (discovered on the probe branch at {found_at})")
         curves[name] = curve
         out.append(curve)
         warnings.append(f"probe branch {probe.name}: the limit {point.name} is reached at ({where}), which no "
-                        f"curve in the plane followed: followed it in {plane.key} as curve '{name}' "
-                        f"(add {{from: SAT {point.name}, parameter: {plane.key}, ...}} at that value to ask for it)")
+                        f"curve in the plane followed: followed it in {plane.key} as curve '{name}' (to ask for "
+                        f"it yourself: a scenario at {plane.text(probe.second_value)} with curves: [{{from: SAT "
+                        f"{point.name}, parameter: {plane.key}, ...}}])")
+        if stopped_early(curve):
+            break
     return tuple(out)
 
 

@@ -110,12 +110,13 @@ def run_continuation(scenario: Scenario, progress: Progress | None = None) -> Co
 
         result = replace(with_cycles(mp, result), elapsed_s=time.perf_counter() - started)
     if scenario.curves and result.complete:   # two-parameter curves from located points, issue 15
-        from airship_cli.maneuver.curves import with_curves  # loaded only when a scenario asks for curves
+        from airship_cli.maneuver.curves import stopped_early, with_curves  # only when a scenario asks for curves
 
         curves, notes = with_curves(mp, result)
+        stopped = next((why for why in map(stopped_early, curves.values()) if why), "")
         result = replace(result, curves=curves, warnings=(*result.warnings, *notes),
-                         elapsed_s=time.perf_counter() - started)
-        if scenario.probes and curves:   # branches at other values of each plane's second parameter
+                         elapsed_s=time.perf_counter() - started, complete=not stopped, incomplete_reason=stopped)
+        if scenario.probes and curves and not stopped:   # branches at other values of each plane's second parameter
             from airship_cli.maneuver.probes import with_probes  # with the curves' module
 
             result = replace(with_probes(mp, result, run_continuation), elapsed_s=time.perf_counter() - started)

@@ -181,3 +181,25 @@ def test_continue_prints_one_line_per_probe_with_its_value_and_located_points_in
     rudder = next(sp for sp in probe.special_points if sp.name == "rudder_min")
     assert f"SAT rudder_min at {math.degrees(rudder.parameter):.6g} deg" in line
     assert "; stop: " in line and "rad" not in line
+
+
+def test_a_ctrl_c_during_a_curve_leaves_the_result_incomplete_and_starts_no_probe(monkeypatch):
+    # regression (review, session 6): an interrupted curve gave complete = True, then all four probes and their
+    # discovered curves ran anyway
+    from airship_cli.continuation.codim2 import hopf
+
+    calls = {"n": 0}
+    residual = hopf.HopfSystem.residual
+
+    def interrupted(self, U, p2):
+        calls["n"] += 1
+        if calls["n"] == 40:
+            raise KeyboardInterrupt
+        return residual(self, U, p2)
+
+    monkeypatch.setattr(hopf.HopfSystem, "residual", interrupted)
+    result = api.run_continuation(scenario())
+    assert calls["n"] >= 40
+    assert not result.complete and result.incomplete_reason == "interrupted", result.incomplete_reason
+    assert "interrupted" in result.curves["hopf_rho"].stop_reason
+    assert result.probes == {}
