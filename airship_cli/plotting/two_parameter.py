@@ -20,6 +20,7 @@ from matplotlib.patches import Patch
 from airship_cli.continuation.kinds import LEVEL_CURVE
 from airship_cli.continuation.kinds import kind as kind_row
 from airship_cli.errors import AirshipError
+from airship_cli.maneuver.analysis import is_held
 from airship_cli.maneuver.curves import scenario_of
 from airship_cli.plotting.box_place import LABEL_GID, place_box, place_labels
 from airship_cli.plotting.curves import fitting_legend
@@ -247,7 +248,9 @@ def _write_turns(ax, turns: dict, curve):
     for name, (rates, radii) in turns["edges"].items():
         lo, hi = float(display_values(np.nanmin(np.abs(rates)), "rad/s")), \
             float(display_values(np.nanmax(np.abs(rates)), "rad/s"))
-        rate = f"held at {lo:.3g}" if f"{lo:.3g}" == f"{hi:.3g}" else f"{lo:.3g} to {hi:.3g}"  # a constrained rate
+        held = is_held(np.abs(np.asarray(rates, float)), np.ones(np.shape(rates), bool))   # a constrained rate
+        digits = ".3g" if f"{lo:.3g}" != f"{hi:.3g}" else ".6g"   # a small spread: enough digits to show it
+        rate = f"held at {lo:.3g}" if held else f"{lo:{digits}} to {hi:{digits}}"
         lines.append(f"{name}: {rate} deg/s, {np.nanmin(np.abs(radii)):.0f} to {np.nanmax(np.abs(radii)):.0f} m")
     return ax.text(0.01, 0.01, "\n".join(lines), transform=ax.transAxes, fontsize=8, va="bottom", ha="left",
                    bbox={"boxstyle": "round", "facecolor": "white", "alpha": 0.8, "edgecolor": "#cccccc"})

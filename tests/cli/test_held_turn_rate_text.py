@@ -41,3 +41,19 @@ def test_the_envelope_figures_edge_box_says_held_at_for_a_constrained_turn_rate(
     box = _write_turns(ax, turns, SimpleNamespace(parameter_units=("rad", "kg/m^3")))
     assert box.get_text().splitlines()[1:] == ["hopf: held at 0.8 deg/s, 900 to 950 m",
                                                "vmax: 0.5 to 0.8 deg/s, 700 to 800 m"]
+
+
+def test_the_edge_box_says_held_only_for_a_rate_constant_to_rounding_and_shows_a_small_spread():
+    # regression (review, session 6): 'held at' was decided by the ends' first 3 digits: 1.1312 to 1.1348 deg/s
+    # (the turn rate varying along the edge) read "held at 1.13 deg/s"
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+
+    from airship_cli.plotting.two_parameter import _write_turns
+
+    ax = Figure().add_subplot()
+    turns = {"corners": [], "edges": {"e": (np.radians([1.1312, 1.1348]), np.array([700.0, 720.0]))}}
+    box = _write_turns(ax, turns, SimpleNamespace(parameter_units=("rad", "rad")))
+    assert box.get_text().splitlines()[1] == "e: 1.1312 to 1.1348 deg/s, 700 to 720 m"
