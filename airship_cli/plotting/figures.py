@@ -111,6 +111,8 @@ def _sources_of(results: list[Any], labels: Sequence[str] | None, select: Sequen
     for c in cycles[:1] if not srcs else ():   # only cycles asked for (--branch): every name must be theirs
         for name in y_list:
             quantity(c, name, "--y")
+    if select and not srcs and not cycles:
+        sources(results, labels, select)   # a --branch naming nothing in the files: its own message, listing them
     srcs = [s for s in srcs if any(has(s, name) for name in y_list)] + [c for c in cycles if of_cycles]
     if not srcs:
         raise InputError("the files hold no branch or run to plot")

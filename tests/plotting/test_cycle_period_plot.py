@@ -100,6 +100,15 @@ def test_a_name_neither_the_trims_nor_the_cycles_store_is_refused_naming_both():
         quantity_figure(result, None, ["x"], select=["cyc"])
 
 
+def test_a_misspelt_branch_with_y_says_it_is_unknown_and_lists_the_files_branches():
+    # regression (review, session 6): with --y, `--branch mian` said "the files hold no branch or run to plot"
+    result = straight_level_cycles()
+    with pytest.raises(InputError) as error:
+        quantity_figure(result, None, ["V"], select=["mian"])
+    assert error.value.key == "--branch" and "unknown branch/run mian" in error.value.message
+    assert "main" in error.value.message.split("hold:")[1], error.value.message
+
+
 def test_cli_plot_y_period_writes_the_figure(tmp_path):
     from airship_cli.cli.app import _register_commands, app
     _register_commands()
