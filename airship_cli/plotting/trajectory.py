@@ -102,9 +102,10 @@ def _height_label_clear(fig, ax3d, beside: Sequence) -> None:
         renderer = fig.canvas.get_renderer()
         right = ax3d.zaxis.label.get_window_extent(renderer).x1
         overlap = right + LABEL_GAP_PX - min(ax.get_tightbbox(renderer).x0 for ax in beside)
-        if overlap <= 0:
+        if overlap <= 0.5:   # within half a pixel: the widening converges to 0 from above (it took every pass)
             return
-        engine.set(wspace=engine.get()["wspace"] + 2.0 * overlap / fig.bbox.width)   # both columns narrow
+        # both columns narrow; one pixel more than measured, so that one more pass confirms it
+        engine.set(wspace=engine.get()["wspace"] + 2.0 * (overlap + 1.0) / fig.bbox.width)
 
 
 def trajectory_figure(srcs: Sequence[Source], title: str) -> Figure:

@@ -122,6 +122,19 @@ def test_trajectory_height_label_of_the_3d_panel_is_clear_of_the_ground_track_y_
     assert label.x1 < min(track.get_tightbbox(renderer).x0, profile.get_tightbbox(renderer).x0)
 
 
+def test_clearing_the_height_label_takes_two_layout_passes_not_every_pass(monkeypatch):
+    # regression (lead, session 6): the widening converged to 0 from above and never met "overlap <= 0", so every
+    # flight's trajectory figure drew four times (1.6 s of a 2 s figure; the plot tests' slowest)
+    from matplotlib.figure import Figure
+
+    draws = []
+    original = Figure.draw_without_rendering
+    monkeypatch.setattr(Figure, "draw_without_rendering", lambda self: draws.append(1) or original(self))
+    with plot_context():
+        default_figures(_helix_at(19250.0))
+    assert len(draws) <= 2, len(draws)
+
+
 def _loci_summary(points):
     """A one-key batch summary as read back: (task, kind, parameter SI, criticality) per special point."""
     task, kind, parameter, crit = zip(*points, strict=True)
