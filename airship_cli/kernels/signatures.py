@@ -21,12 +21,13 @@ KERNEL_SOURCES = (
     "model/equations.py", "model/trim_equations.py", "model/atmosphere.py", "model/names.py",
     "model/params.py", "simulation/controls.py", "simulation/flight_kernels.py",
     "kernels/marks.py", "kernels/signatures.py", "kernels/build.py", "continuation/codim2/dense.py",
+    "continuation/codim2/differences.py",
 )
 
 # the modules that mark the entry points (imported by the build)
 MODULES = ("airship_cli.model.equations", "airship_cli.model.trim_equations", "airship_cli.model.atmosphere",
            "airship_cli.simulation.controls", "airship_cli.simulation.flight_kernels",
-           "airship_cli.continuation.codim2.dense")
+           "airship_cli.continuation.codim2.dense", "airship_cli.continuation.codim2.differences")
 
 F8, C16, I8, B1 = "f8", "c16", "i8", "b1"
 F8_1, F8_2, F8_3, I8_1, I8_2 = "f8[:]", "f8[:, :]", "f8[:, :, :]", "i8[:]", "i8[:, :]"
@@ -69,6 +70,7 @@ def _one(result: str, *args: str) -> tuple[Variant, ...]:
 
 _TRIM_SPEC = (F8_1, F8_1, I8_1, I8_2)      # pv, base, slots, rows
 _DENSE = "airship_cli.continuation.codim2.dense"
+_DIFF = "airship_cli.continuation.codim2.differences"
 
 EXPORTS: dict[str, tuple[Variant, ...]] = {
     "airship_cli.model.equations:derivative_columns": _real_complex("void", (F8_1, F8_2, F8_2), (1, 2)),
@@ -91,14 +93,14 @@ EXPORTS: dict[str, tuple[Variant, ...]] = {
     f"{_DENSE}:hopf_rows": _one("void", F8_2, F8_3, F8_1, F8_2, I8, F8_2, F8_3),
     f"{_DENSE}:critical_pair": _one(B1, F8_2, F8_2, F8_1, F8_1, F8, C16_2, F8_2, F8_2, F8_1),
     f"{_DENSE}:first_lyapunov_plane": _one(F8, F8_2, F8, C16_2, F8_2, I8, F8_3, F8_2, F8_1),
-    f"{_DENSE}:lyapunov_points_first": _one("void", F8_1, C16_2, F8_1, F8, F8, F8_2),
-    f"{_DENSE}:lyapunov_points_second": _one(B1, F8_1, C16_2, F8_1, F8, F8, F8_2, F8, F8_2, C16_2, F8_2),
-    f"{_DENSE}:lyapunov_from_points": _one(F8, F8_1, C16_2, F8_1, F8, F8, C16_2, F8_2),
+    f"{_DIFF}:lyapunov_points_first": _one("void", F8_1, C16_2, F8_1, F8, F8, F8_2),
+    f"{_DIFF}:lyapunov_points_second": _one(B1, F8_1, C16_2, F8_1, F8, F8, F8_2, F8, F8_2, C16_2, F8_2),
+    f"{_DIFF}:lyapunov_from_points": _one(F8, F8_1, C16_2, F8_1, F8, F8, C16_2, F8_2),
     f"{_DENSE}:fold_bordered": _one("void", F8_2, F8_1, F8_1, F8_2),
-    f"{_DENSE}:difference_columns": _one("void", F8_2, F8_1, F8, F8_2),
-    f"{_DENSE}:difference_jacobians": _one("void", F8_2, F8_2, F8_1, F8, F8_3),
-    f"{_DENSE}:directional_points": _one("void", F8_1, F8_2, F8_1, F8, F8_1, F8_2, F8_1),
-    f"{_DENSE}:directional_from": _one("void", F8_2, F8_1, F8_1, I8, F8_2, F8_2),
+    f"{_DIFF}:difference_columns": _one("void", F8_2, F8_1, F8, F8_2),
+    f"{_DIFF}:difference_jacobians": _one("void", F8_2, F8_2, F8_1, F8, F8_3),
+    f"{_DIFF}:directional_points": _one("void", F8_1, F8_2, F8_1, F8, F8_1, F8_2, F8_1),
+    f"{_DIFF}:directional_from": _one("void", F8_2, F8_1, F8_1, I8, F8_2, F8_2),
 }
 
 

@@ -84,9 +84,10 @@ def _dense():
     global _DENSE
     if _DENSE is None:
         from ...kernels.loader import exact
-        from . import dense
+        from . import dense, differences
 
-        _DENSE = SimpleNamespace(**{name: exact(getattr(dense, name)) for name in _KERNELS})
+        _DENSE = SimpleNamespace(**{name: exact(getattr(dense, name, None) or getattr(differences, name))
+                                    for name in _KERNELS})
     return _DENSE
 
 
